@@ -41,6 +41,7 @@ file(GLOB_RECURSE RACEWAY_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/geometry/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/contact/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/kinematics/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/surface/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/bearing/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/statics/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/model/*.cpp
@@ -63,6 +64,11 @@ target_include_directories(raceway_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/a
 target_compile_options(raceway_cli PRIVATE ${RACEWAY_WARNINGS})
 target_link_libraries(raceway_cli PRIVATE raceway CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS raceway_cli RUNTIME DESTINATION bin)
+# `raceway report` draws with python/raceway_report.py: from the source tree in a build, from
+# <prefix>/share/raceway when installed (report_builder.cpp looks there first).
+target_compile_definitions(raceway_cli PRIVATE
+  RACEWAY_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/python/raceway_report.py")
+install(FILES python/raceway_report.py DESTINATION share/raceway)
 
 if(RACEWAY_BUILD_TESTS)
   enable_testing()

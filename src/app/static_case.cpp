@@ -173,12 +173,16 @@ StaticCase read_static_case(const std::string& path, bool need_conditions) {
                          "a [[bearing]] table");
       }
       io::TableReader table(*entry, path, fmt::format("bearing[{}]", i));
+      surface::DefectSet defects;
       c.spec.bearings.push_back(
-          io::read_bearing(table, catalogue, material ? &*material : nullptr));
+          io::read_bearing(table, catalogue, material ? &*material : nullptr, &defects));
+      c.spec.defects.push_back(std::move(defects));
       bearing_lines.push_back(static_cast<int>(entry->source().begin.line));
     }
   } else {
-    c.spec.bearings.push_back(io::read_bearing_from_case(root, catalogue));
+    surface::DefectSet defects;
+    c.spec.bearings.push_back(io::read_bearing_from_case(root, catalogue, &defects));
+    c.spec.defects.push_back(std::move(defects));
   }
 
   if (auto analysis = root.table("analysis")) read_analysis(*analysis, c.spec.model_options);

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "raceway/io/defect_config.hpp"
+
 namespace raceway::io {
 
 extern const std::string_view catalogue_text;  // generated from data/catalogue.toml
@@ -133,7 +135,7 @@ std::string Catalogue::suggest(std::string_view name) const {
 }
 
 BearingGeometry read_bearing(TableReader& table, const Catalogue& catalogue,
-                             TableReader* root_material) {
+                             TableReader* root_material, surface::DefectSet* defects) {
   BearingGeometry b;
   bool from_catalogue = false;
   if (const auto name = table.optional_string("catalogue")) {
@@ -218,6 +220,10 @@ BearingGeometry read_bearing(TableReader& table, const Catalogue& catalogue,
                         "one material table");
   }
   if (material_table != nullptr) read_material(*material_table, b.material);
+  if (defects != nullptr) {
+    table.accept("defect");
+    table.accept("load_line");
+  }
   table.finish();
 
   // Physical constraints, reported at the line of the offending key.
@@ -236,6 +242,10 @@ BearingGeometry read_bearing(TableReader& table, const Catalogue& catalogue,
     // Show the value as the user wrote it ("-5 um"), not as converted.
     throw InputError(where, path, origin.has(key) ? origin.value_text(key) : v.value, v.problem,
                      v.valid);
+  }
+  if (defects != nullptr) {
+    // Defects need the checked geometry (element count, raceway diameters).
+    *defects = read_defects(table, b, table.quantity_or("load_line", Dimension::angle, 0.0));
   }
 
   // Angular-contact ball bearings: the free contact angle and the diametral clearance are one
@@ -267,14 +277,15 @@ BearingGeometry read_bearing(TableReader& table, const Catalogue& catalogue,
   return b;
 }
 
-BearingGeometry read_bearing_from_case(TableReader& root, const Catalogue& catalogue) {
+BearingGeometry read_bearing_from_case(TableReader& root, const Catalogue& catalogue,
+                                       surface::DefectSet* defects) {
   auto bearing = root.table("bearing");
   if (!bearing) {
     throw InputError({root.file(), 0}, "bearing", "", "the file has no [bearing] table",
                      "a [bearing] table with type, elements, element_diameter, ... or catalogue");
   }
   auto material = root.table("material");
-  return read_bearing(*bearing, catalogue, material ? &*material : nullptr);
+  return read_bearing(*bearing, catalogue, material ? &*material : nullptr, defects);
 }
 
 BearingGeometry resolve_bearing(std::string_view name_or_path, const Catalogue& catalogue) {

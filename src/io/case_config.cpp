@@ -11,6 +11,7 @@
 
 #include "raceway/core/error.hpp"
 #include "raceway/io/bearing_config.hpp"
+#include "raceway/io/defect_config.hpp"
 #include "raceway/io/motion_config.hpp"
 #include "raceway/io/table_reader.hpp"
 #include "raceway/kinematics/frequencies.hpp"
@@ -260,6 +261,14 @@ void read_bearing_connector(TableReader& t, const BodyIndex& bodies, model::Syst
   }
   c.damping = read_damping_law(t, c);
   c.record_elements = t.boolean_or("record_elements", false);
+  // Defects (surface layer): outer-race pit locations are measured from the load line.
+  const double load_line = t.quantity_or("load_line", Dimension::angle, 0.0);
+  const surface::DefectSet defects = read_defects(t, geometry, load_line);
+  try {
+    c.surface = surface::compile(defects, geometry, c.model.azimuth, c.model.slice_position);
+  } catch (const std::invalid_argument& error) {
+    t.fail("defect", error.what());
+  }
   t.finish();
   system.bearings.push_back(std::move(c));
 }
@@ -615,6 +624,9 @@ std::string resolved_config(const Case& c) {
         {"damping", laws[static_cast<int>(b.damping)]},
         {"damping_coefficient", b.damping_coefficient},
         {"bearing", geometry_table(b.model.geometry)}});
+    if (!b.surface.defects.empty()) {
+      connectors.back().as_table()->insert("defect", defects_to_toml(b.surface.defects));
+    }
   }
   for (const model::SpringDamper& sp : s.springs) {
     connectors.push_back(toml::table{

@@ -304,6 +304,27 @@ std::optional<std::vector<double>> TableReader::optional_quantity_list(std::stri
   return values;
 }
 
+std::optional<std::vector<long long>> TableReader::optional_integer_list(std::string_view key) {
+  accept(key);
+  const toml::node* n = node(key);
+  if (n == nullptr) return std::nullopt;
+  const toml::array* array = n->as_array();
+  if (array == nullptr) fail(key, "expected an array of integers", "e.g. [0, 4]");
+  std::vector<long long> values;
+  for (size_t i = 0; i < array->size(); ++i) {
+    const toml::node& item = *array->get(i);
+    if (const auto* integer = item.as_integer()) {
+      values.push_back(integer->get());
+    } else if (const auto* f = item.as_floating_point();
+               f != nullptr && f->get() == std::floor(f->get()) && std::abs(f->get()) < 1e15) {
+      values.push_back(static_cast<long long>(f->get()));
+    } else {
+      fail(key, "element " + std::to_string(i + 1) + " is not an integer", "e.g. [0, 4]");
+    }
+  }
+  return values;
+}
+
 std::optional<std::vector<std::string>> TableReader::optional_string_list(std::string_view key) {
   accept(key);
   const toml::node* n = node(key);

@@ -28,6 +28,20 @@ double spin_angle(const System& system, int body, double t) {
   return profile < 0 ? 0.0 : system.speed_profiles[profile].at(t).angle;
 }
 
+SpeedState spin_state(const System& system, int body, double t) {
+  const int profile = system.bodies[body].speed_profile;
+  return profile < 0 ? SpeedState{} : system.speed_profiles[profile].at(t);
+}
+
+// Ring and cage angles and rates of a bearing for the surface layer.
+surface::RingAngles ring_angles(const System& system, const BearingConnector& c, double t) {
+  const SpeedState inner = spin_state(system, c.inner_body, t);
+  const SpeedState outer = spin_state(system, c.outer_body, t);
+  const double gi = 0.5 * (1.0 - c.cage_gamma), go = 0.5 * (1.0 + c.cage_gamma);
+  return {inner.angle, outer.angle, gi * inner.angle + go * outer.angle,
+          inner.speed, outer.speed, gi * inner.speed + go * outer.speed};
+}
+
 Vec5 interpolate_table(const Load& load, double t) {
   const auto& time = load.table_time;
   if (t <= time.front()) return load.table_value.front();
@@ -68,7 +82,7 @@ void relative_motion(const System& system, int body_a, double position_a, int bo
 // The damping force is clamped so that a contact never pulls (Q_j + f_j ≥ 0).
 void add_contact_damping(const BearingConnector& c, const bearing::BearingData& d,
                          double azimuth_shift, const bearing::Vector5& u_dot,
-                         bearing::Vector5& local_force) {
+                         std::span<const double> clearance_rate, bearing::Vector5& local_force) {
   const bool ball = c.model.law == bearing::ElementLaw::ball;
   const double radius = c.model.inner_groove_centre_radius;
   // bearing::evaluate fills its cos/sin ψ scratch only when the azimuths are shifted.
@@ -83,6 +97,21 @@ void add_contact_damping(const BearingConnector& c, const bearing::BearingData& 
     const double g[5] = {ca * cp, ca * sp, sa, sa * radius * sp, -sa * radius * cp};
     double rate = 0.0;
     for (int k = 0; k < 5; ++k) rate += g[k] * u_dot[k];
+    // The surface moves the contact too: δ̇ gets −cos α ė (rollers: the load-weighted ė of the
+    // slices, so a pit that only some slices roll into counts by their share of the load).
+    if (!clearance_rate.empty()) {
+      if (ball) {
+        rate -= ca * clearance_rate[j];
+      } else {
+        const int ns = c.model.slice_count;
+        double weighted = 0.0;
+        for (int k = 0; k < ns; ++k) {
+          weighted += d.slice_load[static_cast<size_t>(j) * ns + k] *
+                      clearance_rate[static_cast<size_t>(j) * ns + k];
+        }
+        rate -= weighted / q;
+      }
+    }
     double f = 0.0;
     switch (c.damping) {
       case ContactDamping::none: break;
@@ -136,6 +165,13 @@ SystemData make_data(const System& system) {
   for (const auto& c : system.bearings) data.bearings.push_back(bearing::make_data(c.model));
   data.force.assign(static_cast<size_t>(system.dof_count), 0.0);
   data.bearing_u.assign(system.bearings.size(), bearing::Vector5::Zero());
+  for (const auto& c : system.bearings) {
+    const size_t contacts = c.surface.active ? static_cast<size_t>(c.model.element_count) *
+                                                   static_cast<size_t>(c.model.slice_count)
+                                             : 0;
+    data.clearance.emplace_back(contacts, 0.0);
+    data.clearance_rate.emplace_back(contacts, 0.0);
+  }
   data.gap_force.assign(system.gaps.size(), 0.0);
   data.spring_force.assign(system.springs.size(), {});
   return data;
@@ -179,6 +215,25 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
     Vec5 rel{}, rel_v{};
     relative_motion(system, c.inner_body, c.inner_position, c.outer_body, c.outer_position,
                     motion_time, q, v, rel, rel_v, include_time_loads);
+    // Defects: a misalignment tilts the rings (system frame, before the mirror map); the other
+    // deviations become extra clearance per contact.
+    std::span<const double> clearance, clearance_rate;
+    if (c.surface.active || c.surface.tilted) {
+      const surface::RingAngles angles = ring_angles(system, c, motion_time);
+      if (c.surface.tilted) {
+        const auto tilt = surface::ring_tilt(c.surface, angles);
+        rel[3] += tilt[0];
+        rel[4] += tilt[1];
+      }
+      if (c.surface.active) {
+        const bool damped = c.damping != ContactDamping::none && include_time_loads;
+        surface::extra_clearance(
+            c.surface, angles, data.clearance[i],
+            damped ? std::span<double>(data.clearance_rate[i]) : std::span<double>());
+        clearance = data.clearance[i];
+        if (damped) clearance_rate = data.clearance_rate[i];
+      }
+    }
     const double s = c.orientation;
     bearing::Vector5 u, u_dot;
     u << rel[0], rel[1], s * rel[2] + c.axial_offset, s * rel[3], s * rel[4];
@@ -188,10 +243,10 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
     bearing::BearingData& d = data.bearings[i];
     const unsigned outputs =
         c.record_elements ? bearing::output_contact_angles : bearing::output_forces;
-    bearing::evaluate(c.model, u, {}, d, outputs, cage);
+    bearing::evaluate(c.model, u, clearance, d, outputs, cage);
     bearing::Vector5 local = d.force;
     if (c.damping != ContactDamping::none && include_time_loads)
-      add_contact_damping(c, d, cage, u_dot, local);
+      add_contact_damping(c, d, cage, u_dot, clearance_rate, local);
     // Back to the system frame; the bearing pushes the inner ring with −F, the outer with +F.
     const Vec5 f = {local[0], local[1], s * local[2], s * local[3], s * local[4]};
     const Vec5 minus_f = {-f[0], -f[1], -f[2], -f[3], -f[4]};

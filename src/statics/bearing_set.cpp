@@ -89,8 +89,10 @@ void assemble(const BearingSetModel& m, const Vector6& y, const Vector5& load,
     const SetBearing& sb = m.bearings[b];
     Vector5 u = sb.map * y;
     u[2] += sb.axial_offset;
+    u[3] += sb.tilt[0];
+    u[4] += sb.tilt[1];
     if (local != nullptr) (*local)[b] = u;
-    bearing::evaluate(sb.model, u, {}, data[b], outputs | bearing::output_jacobian);
+    bearing::evaluate(sb.model, u, sb.extra_clearance, data[b], outputs | bearing::output_jacobian);
     out.residual += sb.map.transpose() * data[b].force;
     out.jacobian += sb.map.transpose() * data[b].stiffness * sb.map;
     out.potential += data[b].energy;
@@ -282,13 +284,33 @@ BearingSetModel single_bearing_set(const BearingModel& model) {
   return set;
 }
 
+void apply_defects(SetBearing& sb, const surface::DefectSet& defects) {
+  const surface::SurfaceModel surface =
+      surface::compile(defects, sb.model.geometry, sb.model.azimuth, sb.model.slice_position);
+  const surface::RingAngles at_rest;
+  sb.extra_clearance.clear();
+  if (surface.active) {
+    sb.extra_clearance.assign(
+        static_cast<size_t>(sb.model.element_count) * static_cast<size_t>(sb.model.slice_count),
+        0.0);
+    surface::extra_clearance(surface, at_rest, sb.extra_clearance);
+  }
+  // The tilt is given in the system frame; the local frame mirrors θ with the orientation.
+  const auto tilt = surface::ring_tilt(surface, at_rest);
+  sb.tilt = {sb.orientation * tilt[0], sb.orientation * tilt[1]};
+}
+
 BearingSetModel compile_set(const BearingSetSpec& spec) {
+  if (!spec.defects.empty() && spec.defects.size() != spec.bearings.size()) {
+    throw std::invalid_argument("defects: one DefectSet per bearing expected");
+  }
   if (spec.arrangement == Arrangement::single) {
     if (spec.bearings.size() != 1)
       throw std::invalid_argument("a single bearing set needs one bearing");
     BearingSetModel set =
         single_bearing_set(bearing::compile(spec.bearings[0], spec.model_options));
     if (!spec.names.empty()) set.bearings[0].name = spec.names[0];
+    if (!spec.defects.empty()) apply_defects(set.bearings[0], spec.defects[0]);
     if (spec.snubber) set.snubber = spec.snubber;
     if (spec.preload != PreloadMethod::none) {
       throw std::invalid_argument(
@@ -324,6 +346,7 @@ BearingSetModel compile_set(const BearingSetSpec& spec) {
     sb.position = (b == 0 ? -0.5 : 0.5) * spec.spacing;
     sb.sliding = sliding_ring && spec.sliding_bearing == b;
     sb.map = local_map(sb.orientation, sb.position, sb.sliding);
+    if (!spec.defects.empty()) apply_defects(sb, spec.defects[static_cast<size_t>(b)]);
     set.bearings.push_back(std::move(sb));
   }
   set.unknowns = sliding_ring ? 6 : 5;

@@ -14,6 +14,7 @@
 
 #include "raceway/geometry/bearing_geometry.hpp"
 #include "raceway/io/table_reader.hpp"
+#include "raceway/surface/surface_model.hpp"
 
 namespace raceway::io {
 
@@ -38,13 +39,17 @@ class Catalogue {
 };
 
 /// Read and validate one bearing table. `root_material` is a top-level [material] table of the
-/// same file, used when the bearing has no material of its own (nullptr when absent).
+/// same file, used when the bearing has no material of its own (nullptr when absent). With
+/// `defects`, the table may also hold `load_line` and a `[[...defect]]` list (statics cases;
+/// io/defect_config.hpp), read into *defects after the geometry has been checked.
 geometry::BearingGeometry read_bearing(TableReader& bearing, const Catalogue& catalogue,
-                                       TableReader* root_material = nullptr);
+                                       TableReader* root_material = nullptr,
+                                       surface::DefectSet* defects = nullptr);
 
 /// Read the [bearing] table (and [material]) of a case file's root table. Keys of the root
 /// other than bearing/material are left for the caller (it calls root.finish()).
-geometry::BearingGeometry read_bearing_from_case(TableReader& root, const Catalogue& catalogue);
+geometry::BearingGeometry read_bearing_from_case(TableReader& root, const Catalogue& catalogue,
+                                                 surface::DefectSet* defects = nullptr);
 
 /// A catalogue name, or the path of a TOML file with a [bearing] table (ends in .toml or exists).
 /// Throws InputError naming `option` (e.g. "BEARING") when neither.

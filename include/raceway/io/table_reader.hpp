@@ -76,6 +76,8 @@ class TableReader {
   /// An array of quantities (numbers in SI or strings with units); nullopt when absent.
   std::optional<std::vector<double>> optional_quantity_list(std::string_view key,
                                                             units::Dimension dimension);
+  /// An array of integers; nullopt when absent.
+  std::optional<std::vector<long long>> optional_integer_list(std::string_view key);
   /// An array of strings; nullopt when absent.
   std::optional<std::vector<std::string>> optional_string_list(std::string_view key);
 

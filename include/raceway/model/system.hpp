@@ -33,6 +33,7 @@
 #include "raceway/bearing/bearing_model.hpp"
 #include "raceway/model/base_excitation.hpp"
 #include "raceway/model/speed_profile.hpp"
+#include "raceway/surface/surface_model.hpp"
 
 namespace raceway::model {
 
@@ -83,6 +84,9 @@ struct BearingConnector {
   double velocity_exponent = 1.0;    ///< m2 (power law)
   double deflection_exponent = 0.0;  ///< m3 (power law)
   bool record_elements = false;      ///< write per-element load and contact angle
+  /// Defects of this bearing (surface layer): extra clearance per contact at the current ring,
+  /// cage and element angles, and a misalignment tilt added to (θx, θy) before the mirror map.
+  surface::SurfaceModel surface;
 };
 
 /// Linear spring–damper between two bodies, per DOF (a zero stiffness and damping DOF is absent).
@@ -158,7 +162,9 @@ struct SystemData {
   std::vector<bearing::BearingData> bearings;  ///< one per bearing connector
   std::vector<double> force;                   ///< generalised force per state DOF (n)
   std::vector<bearing::Vector5> bearing_u;     ///< local u of each bearing at the last rhs
-  std::vector<double> gap_force;               ///< force of each gap at the last rhs
+  std::vector<std::vector<double>> clearance;  ///< e per contact of each bearing (surface layer)
+  std::vector<std::vector<double>> clearance_rate;          ///< de/dt per contact (contact damping)
+  std::vector<double> gap_force;                            ///< force of each gap at the last rhs
   std::vector<std::array<double, kDofCount>> spring_force;  ///< on body B, per spring, last rhs
   long long rhs_evaluations = 0;
 };

@@ -40,6 +40,7 @@
 
 #include "raceway/bearing/bearing_model.hpp"
 #include "raceway/statics/newton.hpp"
+#include "raceway/surface/surface_model.hpp"
 
 namespace raceway::statics {
 
@@ -91,15 +92,20 @@ struct BearingSetSpec {
   int sliding_bearing = 0;        ///< soft DB/DF: index of the sliding inner ring (0 or 1)
   std::optional<SnubberSpec> snubber;
   bearing::ModelOptions model_options;
+  /// Defects per bearing (surface layer), empty or one per bearing; statics sees them at zero
+  /// ring and cage angles (element j at ψ₀ + 2πj/Z).
+  std::vector<surface::DefectSet> defects;
 };
 
 struct SetBearing {
   bearing::BearingModel model;
   std::string name;
-  int orientation = 1;        ///< σ_b
-  double position = 0.0;      ///< z_b [m]
-  double axial_offset = 0.0;  ///< o_b [m]
-  bool sliding = false;       ///< its inner ring slides (unknown w, index 5)
+  int orientation = 1;                  ///< σ_b
+  double position = 0.0;                ///< z_b [m]
+  double axial_offset = 0.0;            ///< o_b [m]
+  bool sliding = false;                 ///< its inner ring slides (unknown w, index 5)
+  std::vector<double> extra_clearance;  ///< e per contact from its defects (empty = none) [m]
+  std::array<double, 2> tilt{};         ///< misalignment added to the local (θx, θy) [rad]
   /// Local map u_b = T u_shaft (+ o_b on z), columns (x, y, z, θx, θy, w).
   Eigen::Matrix<double, 5, 6> map = Eigen::Matrix<double, 5, 6>::Zero();
 };
@@ -128,6 +134,9 @@ struct BearingSetModel {
 BearingSetModel compile_set(const BearingSetSpec& spec);
 /// A single bearing as a set (no preload, the bearing at the origin).
 BearingSetModel single_bearing_set(const bearing::BearingModel& model);
+
+/// Give a compiled set bearing its defects (extra clearance and tilt at zero angles).
+void apply_defects(SetBearing& bearing, const surface::DefectSet& defects);
 
 /// Conditions on the shaft DOFs: a DOF is either free with an applied load, or held.
 struct LoadCase {

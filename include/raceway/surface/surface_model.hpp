@@ -1,0 +1,151 @@
+// The surface layer (DESIGN.md §1 layer 5): everything that moves a contact away from the ideal
+// geometry — waviness, off-sized elements, misalignment, local pits of any profile — behind one
+// interface: the extra clearance e_j of every contact (element j, slice k) at the current ring,
+// cage and element angles, plus the fixed ring tilt of a misalignment. bearing::evaluate takes
+// the e_j as they are, so statics and dynamics see the same defects, and any number of defects
+// of any kind add up in one bearing (thesis §8.4.2 names combined defects as its open problem).
+//
+// Sign: e > 0 is more clearance (less interference), as in bearing::evaluate. Angles (ψ from +x
+// towards +y in the bearing frame): element j sits at ψ_j + θ_c; the inner ring has turned by
+// θ_i, the outer by θ_o; an element has spun by θ_e = (d_m / 2D)(1 − γ²)(θ_i − θ_o) relative to
+// the cage (the ball spin angle whose rate is the BSF; no slip).
+//
+// Contributions to e_j (thesis §4.3, eqs. 4.23–4.33; DESIGN.md §2):
+//   outer-race waviness  + Σ a_k cos(k (ψ_j + θ_c − θ_o) + φ_k)        (race radius grows: more
+//   room) inner-race waviness  − Σ a_k cos(k (ψ_j + θ_c − θ_i) + φ_k)        (turns with the shaft)
+//   element waviness     − Σ a_k [cos(k φ_out + φ_k) + cos(k φ_in + φ_k)], φ_out = −θ_e,
+//                        φ_in = π − θ_e the element's own angles at its two contacts, so odd
+//                        orders cancel and even orders change the diameter by 2a_k (eq. 4.33)
+//   off-sized element    − ΔD_j                                          (a bigger element: less
+//   room) pit                  + h(s_c), the element's drop into the pit (pit_profile.hpp), with
+//   s_c the
+//                        arc length from the pit centre to the contact: R_o (ψ_j + θ_c − θ_o − ψ_p)
+//                        on the outer race, R_i (ψ_j + θ_c − θ_i − ψ_p) on the inner race (R the
+//                        raceway radius at α₀), and (D/2)(φ_p + θ_e) at the outer and
+//                        (D/2)(φ_p + θ_e − π) at the inner contact for a pit on element j.
+// The drop uses the relative radius of curvature in the rolling direction, r with
+// 1/r = 2/D − 1/R_o at the outer race and 2/D + 1/R_i at the inner race (two curved bodies touch
+// like a flat and a body of that radius, to second order): a roller of the rail bearing sinks as
+// if its radius were 9.83 mm instead of 8.9 mm at the outer race.
+// Rollers: a pit acts on the slices whose centres lie inside its axial extent; a ball bearing's
+// pit acts when its axial extent covers the contact track (axial position 0).
+//
+// Misalignment (thesis §4.3.3): a fixed tilt of one ring, (θx, θy) in that ring's frame. The
+// bearing layer turns a tilt into the exact per-element deflections and contact angles (thesis
+// eqs. 4.35–4.40 are that geometry for one ball), so a misalignment is returned as a tilt to add
+// to u's (θx, θy): inner tilt rotated by θ_i (it turns with the shaft) minus outer tilt rotated
+// by θ_o. A tilt is not a clearance: it moves an angular-contact ball axially, not radially.
+#pragma once
+
+#include <array>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "raceway/geometry/bearing_geometry.hpp"
+#include "raceway/surface/pit_profile.hpp"
+
+namespace raceway::surface {
+
+enum class Surface { outer_race, inner_race, element };
+
+/// Config spelling ("outer_race", "inner_race", "element").
+const char* surface_name(Surface surface);
+
+/// One harmonic of a waviness: radius deviation a cos(k φ + phase).
+struct WavinessOrder {
+  int order = 0;           ///< k ≥ 1 (waves per circumference)
+  double amplitude = 0.0;  ///< a [m]
+  double phase = 0.0;      ///< φ_k [rad]
+};
+
+struct Waviness {
+  Surface surface = Surface::outer_race;
+  std::vector<WavinessOrder> orders;
+  std::vector<int> elements;  ///< element waviness: the elements that carry it (empty = all)
+};
+
+struct Pit {
+  Surface surface = Surface::outer_race;
+  PitProfile profile;
+  /// Races: azimuth ψ_p of the pit centre at zero ring angle [rad]. Element: the angle φ_p on
+  /// the element's circumference from its outer contact at zero spin angle [rad].
+  double angle = 0.0;
+  int element = 0;              ///< element pits: which element
+  double axial_position = 0.0;  ///< centre of the axial extent from the roller mid-plane [m]
+  double axial_extent = 0.0;    ///< [m]; 0 = the whole width
+};
+
+/// Every deviation of one bearing, in SI. Empty = a perfect bearing.
+struct DefectSet {
+  std::vector<Waviness> waviness;
+  std::vector<Pit> pits;
+  std::vector<double> diameter_deviation;  ///< ΔD_j [m] per element (empty = all nominal)
+  std::array<double, 2> inner_tilt{};      ///< misalignment of the inner ring (θx, θy) [rad]
+  std::array<double, 2> outer_tilt{};      ///< misalignment of the outer ring (θx, θy) [rad]
+
+  bool empty() const;
+};
+
+/// Compiled deviations of one bearing (constant during a run).
+struct SurfaceModel {
+  DefectSet defects;            ///< the source description (resolved configuration, labels)
+  bool active = false;          ///< any clearance term (false: extra_clearance need not be called)
+  bool tilted = false;          ///< any misalignment
+  int element_count = 0;        ///< Z
+  int slice_count = 1;          ///< n_s (1 for balls)
+  std::vector<double> azimuth;  ///< ψ_j [rad] (Z), as in the bearing model
+  double outer_contact_radius = 0.0;  ///< R_o = (d_m + D cos α₀)/2 [m]
+  double inner_contact_radius = 0.0;  ///< R_i = (d_m − D cos α₀)/2 [m]
+  double element_radius = 0.0;        ///< D/2 [m]
+  double spin_ratio = 0.0;            ///< θ_e / (θ_i − θ_o) = (d_m / 2D)(1 − γ²)
+
+  struct Harmonic {
+    Surface surface;
+    int element;  ///< element waviness: which element; −1 for races
+    double order, amplitude, phase;
+  };
+  std::vector<Harmonic> harmonics;
+  std::vector<double> base_clearance;  ///< −ΔD_j [m] (Z)
+
+  struct CompiledPit {
+    Surface surface;
+    int element;
+    double angle;
+    DropTable outer_drop;  ///< outer race pits, and element pits at the outer contact
+    DropTable inner_drop;  ///< inner race pits, and element pits at the inner contact
+    std::vector<unsigned char> covers_slice;  ///< n_s flags
+  };
+  std::vector<CompiledPit> pits;
+
+  std::array<double, 2> inner_tilt{};
+  std::array<double, 2> outer_tilt{};
+};
+
+/// Compile the defects of one bearing. `azimuth` are the element azimuths ψ_j and
+/// `slice_position` the roller slice centres (empty for balls) of the compiled bearing model.
+/// Throws std::invalid_argument for an element index out of range, a pit wider than its surface,
+/// a waviness order < 1 or a diameter_deviation list of the wrong length.
+SurfaceModel compile(const DefectSet& defects, const geometry::BearingGeometry& geometry,
+                     std::span<const double> azimuth, std::span<const double> slice_position);
+
+/// Ring and cage angles at one instant [rad] and their rates [rad/s].
+struct RingAngles {
+  double inner = 0.0;       ///< θ_i
+  double outer = 0.0;       ///< θ_o
+  double cage = 0.0;        ///< θ_c
+  double inner_rate = 0.0;  ///< dθ_i/dt
+  double outer_rate = 0.0;  ///< dθ_o/dt
+  double cage_rate = 0.0;   ///< dθ_c/dt
+};
+
+/// e for every contact into `clearance`: Z values for balls, Z × n_s (row j) for rollers; and,
+/// when `clearance_rate` is not empty, de/dt in the same layout [m/s] (contact damping needs the
+/// deflection rate an element gets from rolling into a pit or over waves). No allocation.
+void extra_clearance(const SurfaceModel& model, const RingAngles& angles,
+                     std::span<double> clearance, std::span<double> clearance_rate = {});
+
+/// Misalignment tilt to add to u's (θx, θy) [rad] (inner minus outer, each turned with its ring).
+std::array<double, 2> ring_tilt(const SurfaceModel& model, const RingAngles& angles);
+
+}  // namespace raceway::surface
