@@ -1,0 +1,54 @@
+// The shipped rail pit example end to end: `raceway run` then `raceway analyze --envelope`
+// labels the strongest envelope line BPFO (issue 6, simulated data), and the amplitude spectrum
+// of the housing acceleration has BPFO and 2xBPFO 30 times the healthy axle's (66 and 370 times
+// measured).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "../support/scratch_directory.hpp"
+#include "cli_runner.hpp"
+
+namespace raceway {
+namespace {
+
+double line_at(const nlohmann::json& peaks, const std::string& label) {
+  for (const auto& p : peaks) {
+    if (p["label"] == label) return p["amplitude"].get<double>();
+  }
+  return 0.0;
+}
+
+TEST(CliDefects, RailPitRunIsLabelledBpfo) {
+  test::ScratchDirectory dir;
+  const std::string pitted = dir.file("pit.h5"), healthy = dir.file("healthy.h5");
+  auto r = test::run_cli("run examples/rail_axle_pit.toml -o '" + pitted + "' --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = test::run_cli("run examples/rail_axle.toml --duration '1 s' -o '" + healthy + "' --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  const std::string labels =
+      " --signal housing.acceleration.x --bearing F-803419.ZL"
+      " --speed '94.2 rad/s' --json";
+  r = test::run_cli("analyze '" + pitted + "' --envelope" + labels);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto envelope = nlohmann::json::parse(r.out);
+  ASSERT_FALSE(envelope["peaks"].empty());
+  EXPECT_EQ(envelope["peaks"][0]["label"], "BPFO") << envelope["peaks"][0].dump();
+  EXPECT_NEAR(envelope["peaks"][0]["frequency"].get<double>(), 80.54, 1.0);
+
+  const std::string spectrum = " --spectrum --window flattop --max-frequency 400 --peaks 20";
+  r = test::run_cli("analyze '" + pitted + "'" + spectrum + labels);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto with_pit = nlohmann::json::parse(r.out)["peaks"];
+  r = test::run_cli("analyze '" + healthy + "'" + spectrum + labels);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto without = nlohmann::json::parse(r.out)["peaks"];
+  for (const char* label : {"BPFO", "2xBPFO"}) {
+    EXPECT_GT(line_at(with_pit, label), 0.1) << label << " [m/s^2]";
+    EXPECT_GT(line_at(with_pit, label), 30 * line_at(without, label)) << label;
+  }
+}
+
+}  // namespace
+}  // namespace raceway
