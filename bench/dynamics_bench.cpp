@@ -15,8 +15,8 @@ namespace {
 using namespace raceway;
 
 // The shipped thesis case with Z balls per bearing.
-io::Case thesis_case(int balls) {
-  io::Case c = io::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/thesis_5dof.toml");
+io::Case thesis_case(int balls, const char* file = "thesis_5dof.toml") {
+  io::Case c = io::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/" + file);
   if (balls != 8) {
     for (auto& b : c.system.bearings) {
       auto geometry = b.model.geometry;
@@ -52,6 +52,26 @@ void BM_ThesisRhs(benchmark::State& state) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ThesisRhs)->Arg(8)->Arg(16);
+
+// The same right-hand side with examples/thesis_5dof_defects.toml: outer-race waviness, an
+// off-sized ball and an outer-race pit in one bearing, 29 orders of random inner-race waviness,
+// a ball pit and inner-ring misalignment in the other (surface layer cost per rhs).
+void BM_ThesisDefectsRhs(benchmark::State& state) {
+  io::Case c = thesis_case(8, "thesis_5dof_defects.toml");
+  model::SystemData data = model::make_data(c.system);
+  const auto eq = model::static_equilibrium(c.system, data);
+  const int n = c.system.dof_count;
+  std::vector<double> y(2 * n, 0.0), ydot(2 * n);
+  std::copy(eq.displacement.begin(), eq.displacement.end(), y.begin());
+  double t = 0.0;
+  for (auto _ : state) {
+    model::rhs(c.system, data, t, y.data(), ydot.data());
+    benchmark::DoNotOptimize(ydot.data());
+    t += 1e-6;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ThesisDefectsRhs);
 
 void BM_ThesisSimulatedSecondsPerWallSecond(benchmark::State& state) {
   const int balls = static_cast<int>(state.range(0));

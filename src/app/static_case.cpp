@@ -190,7 +190,10 @@ StaticCase read_static_case(const std::string& path, bool need_conditions) {
   // Set.
   auto set = root.table("set");
   if (set) {
-    if (c.spec.bearings.size() == 1) c.spec.bearings.push_back(c.spec.bearings[0]);
+    if (c.spec.bearings.size() == 1) {
+      c.spec.bearings.push_back(c.spec.bearings[0]);  // one [bearing] table: a matched pair
+      c.spec.defects.push_back(c.spec.defects[0]);
+    }
     for (size_t i = 0; i < 2; ++i) {
       if (!geometry::is_ball_bearing(c.spec.bearings[i].type)) {
         const int line = bearing_lines.empty() ? root.location("bearing").line : bearing_lines[i];

@@ -1,5 +1,6 @@
 #include "raceway/surface/surface_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -64,24 +65,45 @@ SurfaceModel compile(const DefectSet& defects, const geometry::BearingGeometry& 
     }
   };
 
+  // Waviness: (surface, element, order, amplitude, phase), then grouped and sorted by order.
+  struct Entry {
+    Surface surface;
+    int element, order;
+    double amplitude, phase;
+  };
+  std::vector<Entry> entries;
   for (const Waviness& w : defects.waviness) {
     for (const WavinessOrder& o : w.orders) {
       if (o.order < 1) throw std::invalid_argument("waviness order must be >= 1");
       if (o.amplitude == 0.0) continue;
       if (w.surface != Surface::element) {
-        m.harmonics.push_back({w.surface, -1, static_cast<double>(o.order), o.amplitude, o.phase});
+        entries.push_back({w.surface, -1, o.order, o.amplitude, o.phase});
         continue;
       }
+      for (int j : w.elements) check_element(j, "element waviness");
+      // Thesis eq. 4.33: through both contacts (angles −θ_e and π − θ_e) odd orders cancel and
+      // even orders change the diameter by 2a.
+      if (o.order % 2 == 1) continue;
       if (w.elements.empty()) {
-        for (int j = 0; j < z; ++j) {
-          m.harmonics.push_back({w.surface, j, static_cast<double>(o.order), o.amplitude, o.phase});
-        }
+        for (int j = 0; j < z; ++j)
+          entries.push_back({w.surface, j, o.order, 2 * o.amplitude, o.phase});
       }
-      for (int j : w.elements) {
-        check_element(j, "element waviness");
-        m.harmonics.push_back({w.surface, j, static_cast<double>(o.order), o.amplitude, o.phase});
-      }
+      for (int j : w.elements) entries.push_back({w.surface, j, o.order, 2 * o.amplitude, o.phase});
     }
+  }
+  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    if (a.surface != b.surface) return a.surface < b.surface;
+    if (a.element != b.element) return a.element < b.element;
+    return a.order < b.order;
+  });
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const Entry& e = entries[i];
+    if (i == 0 || e.surface != entries[i - 1].surface || e.element != entries[i - 1].element) {
+      const int at = static_cast<int>(m.harmonics.size());
+      m.harmonic_groups.push_back({e.surface, e.element, at, at});
+    }
+    m.harmonics.push_back({e.order, e.amplitude, e.phase, std::cos(e.phase), std::sin(e.phase)});
+    m.harmonic_groups.back().end = static_cast<int>(m.harmonics.size());
   }
 
   m.base_clearance.assign(static_cast<size_t>(z), 0.0);
@@ -146,31 +168,34 @@ void extra_clearance(const SurfaceModel& m, const RingAngles& angles, std::span<
   for (int j = 0; j < z; ++j) {
     const double psi = m.azimuth[j] + angles.cage;
     double e = m.base_clearance[j], e_rate = 0.0;
-    for (const auto& h : m.harmonics) {
-      switch (h.surface) {
-        case Surface::outer_race: {
-          const double phase = h.order * (psi - angles.outer) + h.phase;
-          e += h.amplitude * std::cos(phase);
-          if (rates) e_rate -= h.amplitude * h.order * outer_rate * std::sin(phase);
-          break;
-        }
-        case Surface::inner_race: {
-          const double phase = h.order * (psi - angles.inner) + h.phase;
-          e -= h.amplitude * std::cos(phase);
-          if (rates) e_rate += h.amplitude * h.order * inner_rate * std::sin(phase);
-          break;
-        }
+    for (const auto& g : m.harmonic_groups) {
+      // Each term is sign · a cos(k x + φ); x turns at x_rate.
+      double x = 0.0, x_rate = 0.0, sign = 1.0;
+      switch (g.surface) {
+        case Surface::outer_race: x = psi - angles.outer, x_rate = outer_rate; break;
+        case Surface::inner_race: x = psi - angles.inner, x_rate = inner_rate, sign = -1.0; break;
         case Surface::element:
-          if (h.element == j) {
-            const double at_outer = h.phase - h.order * spin;
-            const double at_inner = h.phase + h.order * (kPi - spin);
-            e -= h.amplitude * (std::cos(at_outer) + std::cos(at_inner));
-            if (rates) {
-              e_rate -=
-                  h.amplitude * h.order * spin_rate * (std::sin(at_outer) + std::sin(at_inner));
-            }
-          }
+          if (g.element != j) continue;
+          x = -spin, x_rate = -spin_rate, sign = -1.0;
           break;
+      }
+      x = wrap(x);
+      const double c1 = std::cos(x), s1 = std::sin(x);
+      double ck = 1.0, sk = 0.0;  // e^{ikx}
+      int k = 0;
+      for (int i = g.begin; i < g.end; ++i) {
+        const auto& h = m.harmonics[i];
+        const int step = h.order - k;
+        double cs = c1, ss = s1;
+        if (step != 1) cs = std::cos(step * x), ss = std::sin(step * x);
+        const double c = ck * cs - sk * ss;
+        sk = sk * cs + ck * ss;
+        ck = c;
+        k = h.order;
+        e += sign * h.amplitude * (ck * h.cos_phase - sk * h.sin_phase);
+        if (rates) {
+          e_rate -= sign * h.amplitude * k * x_rate * (sk * h.cos_phase + ck * h.sin_phase);
+        }
       }
     }
     for (int k = 0; k < ns; ++k) {

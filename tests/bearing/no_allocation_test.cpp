@@ -79,9 +79,11 @@ TEST(BearingEvaluate, AllocatesNothing) {
 }
 
 // The whole dynamics right-hand side (DESIGN.md §5): bearings with the cage shift, springs,
-// gaps, gravity, base excitation — for the shipped thesis and ESA cases.
+// gaps, gravity, base excitation, defects of every kind (surface layer) with contact damping —
+// for the shipped thesis, ESA and rail cases.
 TEST(SystemRhs, AllocatesNothing) {
-  for (const char* name : {"thesis_5dof.toml", "esa_soft_preload_sine.toml", "rail_axle.toml"}) {
+  for (const char* name : {"thesis_5dof.toml", "esa_soft_preload_sine.toml", "rail_axle.toml",
+                           "thesis_5dof_defects.toml", "rail_axle_pit.toml"}) {
     const io::Case c = io::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/" + name);
     model::SystemData data = model::make_data(c.system);
     std::vector<double> y(static_cast<size_t>(2 * c.system.dof_count), 1e-7), ydot(y.size());

@@ -88,9 +88,13 @@ TEST(DefectConfig, ResolvedDefectsReadBackTheSame) {
       surface::compile(read_defects(reader, model.geometry, 0.0), model.geometry, model.azimuth,
                        model.slice_position);
   ASSERT_EQ(a.harmonics.size(), b.harmonics.size());
+  ASSERT_EQ(a.harmonic_groups.size(), b.harmonic_groups.size());
+  for (size_t i = 0; i < a.harmonic_groups.size(); ++i) {
+    EXPECT_EQ(a.harmonic_groups[i].element, b.harmonic_groups[i].element);
+    EXPECT_EQ(a.harmonic_groups[i].end, b.harmonic_groups[i].end);
+  }
   for (size_t i = 0; i < a.harmonics.size(); ++i) {
-    EXPECT_EQ(a.harmonics[i].element, b.harmonics[i].element);
-    EXPECT_DOUBLE_EQ(a.harmonics[i].order, b.harmonics[i].order);
+    EXPECT_EQ(a.harmonics[i].order, b.harmonics[i].order);
     EXPECT_DOUBLE_EQ(a.harmonics[i].amplitude, b.harmonics[i].amplitude);
     EXPECT_DOUBLE_EQ(a.harmonics[i].phase, b.harmonics[i].phase);
   }

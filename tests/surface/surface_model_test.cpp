@@ -79,8 +79,11 @@ TEST(SurfaceModel, BallWavinessOddOrdersCancelEvenOrdersDouble) {
       largest = std::max(largest, std::abs(c.e[0]));
       EXPECT_EQ(c.e[1], 0.0);  // only ball 0 is wavy
     }
-    if (order % 2 == 1) EXPECT_LT(largest, 1e-18);
-    if (order % 2 == 0) EXPECT_NEAR(largest, 2e-6, 1e-9);
+    if (order % 2 == 1) {
+      EXPECT_LT(largest, 1e-18);
+    } else {
+      EXPECT_NEAR(largest, 2e-6, 1e-9);
+    }
   }
 }
 
@@ -101,7 +104,9 @@ TEST(SurfaceModel, PitAxialExtentCoversOnlyItsSlices) {
   for (int k = 0; k < ns; ++k) {
     const bool inside = std::abs(c.bearing.slice_position[k] - 10e-3) <= 6e-3;
     EXPECT_EQ(c.e[k] > 0.0, inside) << "slice " << k;
-    if (inside) EXPECT_NEAR(c.e[k], 0.3e-3, 1e-12);  // a 10 mm pit: the roller reaches the bottom
+    if (inside) {
+      EXPECT_NEAR(c.e[k], 0.3e-3, 1e-12);  // a 10 mm pit: the roller reaches the bottom
+    }
     opened += inside;
     EXPECT_EQ(c.e[ns + k], 0.0);  // roller 1 is 30° away
   }

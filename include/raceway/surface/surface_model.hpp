@@ -100,12 +100,22 @@ struct SurfaceModel {
   double element_radius = 0.0;        ///< D/2 [m]
   double spin_ratio = 0.0;            ///< θ_e / (θ_i − θ_o) = (d_m / 2D)(1 − γ²)
 
+  /// One waviness harmonic, a cos(k x + φ) with x the angle of its surface at the contact.
+  /// Element waviness is stored as its net diameter change: even orders with 2a (odd orders
+  /// cancel between the two contacts and are dropped).
   struct Harmonic {
+    int order;
+    double amplitude, phase, cos_phase, sin_phase;
+  };
+  /// Harmonics of one surface (and one element), sorted by order, so that e^{ikx} follows
+  /// from e^{ix} by complex multiplication instead of one cos per harmonic.
+  struct HarmonicGroup {
     Surface surface;
-    int element;  ///< element waviness: which element; −1 for races
-    double order, amplitude, phase;
+    int element;     ///< element waviness: which element; −1 for races
+    int begin, end;  ///< range in `harmonics`
   };
   std::vector<Harmonic> harmonics;
+  std::vector<HarmonicGroup> harmonic_groups;
   std::vector<double> base_clearance;  ///< −ΔD_j [m] (Z)
 
   struct CompiledPit {
