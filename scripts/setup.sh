@@ -17,6 +17,8 @@ packages=(
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev      # benchmarks
   clang-format          # code style
+  python3-matplotlib    # `raceway report` figures (drawn by /usr/bin/python3)
+  python3-h5py          # reading results files from Python (docs/results.md)
 )
 
 missing=()

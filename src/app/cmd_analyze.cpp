@@ -68,6 +68,42 @@ std::optional<double> speed_from_file(const io::SampledSignal& signal) {
   return found;
 }
 
+// The natural frequencies a `raceway run` stored (root attributes natural_frequency_count and
+// natural_frequency_<k> [Hz], docs/results.md), as named frequencies f_n1, f_n2, … for the labels;
+// empty for other files.
+std::vector<signal::NamedFrequency> natural_frequencies_from_file(const io::SampledSignal& signal) {
+  std::vector<signal::NamedFrequency> named;
+  const auto count = signal.scalars.find("natural_frequency_count");
+  if (count == signal.scalars.end() || !(count->second >= 1.0)) return named;
+  for (int k = 1; k <= static_cast<int>(count->second); ++k) {
+    const auto f = signal.scalars.find(fmt::format("natural_frequency_{}", k));
+    if (f != signal.scalars.end()) named.push_back({signal::natural_frequency_name(k), f->second});
+  }
+  return named;
+}
+
+// Wave passage frequencies a `raceway run` stored for the bearings' waviness (attributes
+// wave_passage.<bearing>.<surface>.<order> [Hz]) as named frequencies "WPF_o(N=9)",
+// "WPF_i(N=7)", "WPF_e(N=4)" (outer race, inner race, element).
+std::vector<signal::NamedFrequency> wave_passage_from_file(const io::SampledSignal& signal) {
+  std::vector<signal::NamedFrequency> named;
+  const std::string prefix = "wave_passage.";
+  for (const auto& [key, value] : signal.scalars) {
+    if (key.rfind(prefix, 0) != 0) continue;
+    const auto last = key.rfind('.');
+    const auto before = key.rfind('.', last - 1);
+    if (last == std::string::npos || before == std::string::npos || before < prefix.size())
+      continue;
+    const std::string surface = key.substr(before + 1, last - before - 1);
+    const char tag = surface == "outer_race" ? 'o' : surface == "inner_race" ? 'i' : 'e';
+    const std::string name = fmt::format("WPF_{}(N={})", tag, key.substr(last + 1));
+    bool seen = false;  // two bearings with the same waviness give one label
+    for (const auto& n : named) seen = seen || (n.name == name && n.frequency == value);
+    if (!seen) named.push_back({name, value});
+  }
+  return named;
+}
+
 std::ofstream open_output(const std::string& path) {
   std::ofstream out(path);
   if (!out) {
@@ -404,15 +440,36 @@ void run(const Options& o) {
   auto peaks = signal::find_peaks(
       spectrum,
       {.max_peaks = o.peak_count, .min_frequency = min_frequency, .max_frequency = max_frequency});
+  // Labels: the bearing's fault families, and the run's natural frequencies behind them
+  // (signal/peaks.hpp). Not in the envelope spectrum: it holds modulation frequencies, where a
+  // resonance is no line.
+  std::vector<signal::FamilyLine> family_lines;
+  std::vector<signal::NamedFrequency> named = analysis == "envelope"
+                                                  ? std::vector<signal::NamedFrequency>{}
+                                                  : natural_frequencies_from_file(input);
+  if (!named.empty()) {
+    nlohmann::json natural = nlohmann::json::object();
+    for (const auto& n : named) natural[n.name] = n.frequency;
+    j["natural_frequencies"] = natural;
+  }
+  // Wave passage lines are lines in the envelope spectrum too (a ball meeting waves modulates
+  // its load).
+  if (const auto waves = wave_passage_from_file(input); !waves.empty()) {
+    nlohmann::json wave = nlohmann::json::object();
+    for (const auto& n : waves) wave[n.name] = n.frequency;
+    j["wave_passage_frequencies"] = wave;
+    named.insert(named.end(), waves.begin(), waves.end());
+  }
   if (bearing) {
     const auto f = kinematics::defect_frequencies(*bearing, shaft_hz);
-    signal::label_peaks(peaks, signal::fault_family_lines(f, shaft_hz), o.tolerance);
+    family_lines = signal::fault_family_lines(f, shaft_hz);
     j["bearing"] = bearing->name;
     j["shaft_hz"] = shaft_hz;
     j["fault_frequencies"] = {{"f_shaft", shaft_hz}, {"ftf", f.ftf},
                               {"bpfo", f.bpfo},      {"bpfi", f.bpfi},
                               {"bsf", f.bsf},        {"element_defect", f.element_defect}};
   }
+  if (bearing || !named.empty()) signal::label_peaks(peaks, family_lines, named, o.tolerance);
   if (!o.output.empty() && analysis != "spectrogram") {
     write_spectrum_csv(o.output, spectrum, value_column);
   }
@@ -437,6 +494,11 @@ void run(const Options& o) {
   if (bearing) {
     fmt::print("{} at {:.4f} Hz shaft speed, labels within {:.3g} %\n", bearing->name, shaft_hz,
                100.0 * o.tolerance);
+  }
+  if (!named.empty()) {
+    std::string list;
+    for (const auto& n : named) list += fmt::format(" {} = {:.6g} Hz", n.name, n.frequency);
+    fmt::print("named frequencies from the run:{}\n", list);
   }
   fmt::print("{:>14} {:>16}  {}\n", "frequency [Hz]", value_column, "label");
   for (const auto& p : peaks) {

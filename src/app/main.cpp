@@ -19,7 +19,9 @@ int main(int argc, char** argv) {
   raceway::app::add_static_command(app);
   raceway::app::add_curve_command(app);
   raceway::app::add_run_command(app);
+  raceway::app::add_modes_command(app);
   raceway::app::add_analyze_command(app);
+  raceway::app::add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -79,13 +79,31 @@ std::vector<FamilyLine> fault_family_lines(const kinematics::DefectFrequencies& 
   return lines;
 }
 
+std::vector<FamilyLine> named_frequency_lines(const std::vector<NamedFrequency>& frequencies,
+                                              int priority) {
+  std::vector<FamilyLine> lines;
+  for (const auto& f : frequencies) {
+    if (f.frequency > 0.0 && std::isfinite(f.frequency))
+      lines.push_back({f.name, f.frequency, priority});
+  }
+  return lines;
+}
+
+std::string natural_frequency_name(int k) {
+  return fmt::format("f_n{}", k);
+}
+
 std::string label_frequency(double frequency, const std::vector<FamilyLine>& lines,
                             double relative_tolerance) {
   const FamilyLine* best = nullptr;
   double best_distance = std::numeric_limits<double>::infinity();
   for (const auto& line : lines) {
     const double distance = std::abs(frequency - line.frequency) / line.frequency;
-    if (distance <= relative_tolerance && distance < best_distance) {
+    if (!(distance <= relative_tolerance)) continue;
+    // Higher priority (smaller value) first; the nearest within a priority; an exact tie keeps
+    // the earlier line (the fundamental before its harmonics' coincidences).
+    if (best == nullptr || line.priority < best->priority ||
+        (line.priority == best->priority && distance < best_distance)) {
       best = &line;
       best_distance = distance;
     }
@@ -96,6 +114,14 @@ std::string label_frequency(double frequency, const std::vector<FamilyLine>& lin
 void label_peaks(std::vector<Peak>& peaks, const std::vector<FamilyLine>& lines,
                  double relative_tolerance) {
   for (auto& peak : peaks) peak.label = label_frequency(peak.frequency, lines, relative_tolerance);
+}
+
+void label_peaks(std::vector<Peak>& peaks, const std::vector<FamilyLine>& family_lines,
+                 const std::vector<NamedFrequency>& named, double relative_tolerance) {
+  std::vector<FamilyLine> lines = family_lines;
+  const auto extra = named_frequency_lines(named);
+  lines.insert(lines.end(), extra.begin(), extra.end());
+  label_peaks(peaks, lines, relative_tolerance);
 }
 
 }  // namespace raceway::signal

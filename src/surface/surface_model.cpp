@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "raceway/kinematics/frequencies.hpp"
+
 namespace raceway::surface {
 namespace {
 
@@ -240,6 +242,41 @@ void extra_clearance(const SurfaceModel& m, const RingAngles& angles, std::span<
       }
     }
   }
+}
+
+std::vector<WavePassage> wave_passage_frequencies(const DefectSet& defects,
+                                                  const geometry::BearingGeometry& geometry,
+                                                  double inner_ring_hz, double outer_ring_hz) {
+  const auto f = kinematics::defect_frequencies(geometry, inner_ring_hz, outer_ring_hz);
+  const double z = geometry.elements;
+  std::vector<WavePassage> lines;
+  for (Surface surface : {Surface::outer_race, Surface::inner_race, Surface::element}) {
+    std::vector<std::pair<double, int>> orders;  // (amplitude, order), largest first
+    for (const Waviness& w : defects.waviness) {
+      if (w.surface != surface) continue;
+      for (const WavinessOrder& o : w.orders) {
+        if (surface == Surface::element && o.order % 2 == 1) continue;  // cancels (eq. 4.33)
+        bool seen = false;
+        for (auto& [amplitude, order] : orders) {
+          if (order != o.order) continue;
+          amplitude = std::max(amplitude, std::abs(o.amplitude));
+          seen = true;
+        }
+        if (!seen) orders.push_back({std::abs(o.amplitude), o.order});
+      }
+    }
+    std::sort(orders.begin(), orders.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+    const double rate = surface == Surface::outer_race   ? f.bpfo / z
+                        : surface == Surface::inner_race ? f.bpfi / z
+                                                         : f.bsf;
+    for (size_t i = 0; i < orders.size() && i < 10; ++i) {
+      if (orders[i].first < 0.1 * orders.front().first) break;
+      lines.push_back({surface, orders[i].second, orders[i].second * rate});
+    }
+  }
+  return lines;
 }
 
 std::array<double, 2> ring_tilt(const SurfaceModel& m, const RingAngles& angles) {

@@ -4,6 +4,7 @@
 // measured).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "../support/scratch_directory.hpp"
@@ -48,6 +49,24 @@ TEST(CliDefects, RailPitRunIsLabelledBpfo) {
     EXPECT_GT(line_at(with_pit, label), 0.1) << label << " [m/s^2]";
     EXPECT_GT(line_at(with_pit, label), 30 * line_at(without, label)) << label;
   }
+}
+
+// A run stores its bearings' wave passage frequencies; analyze reads them back as labels.
+TEST(CliDefects, RunStoresWavePassageFrequenciesForTheLabels) {
+  test::ScratchDirectory dir;
+  const std::string out = dir.file("defects.h5");
+  auto r = test::run_cli("run examples/thesis_5dof_defects.toml --duration '0.05 s' -o '" + out +
+                         "' --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = test::run_cli("analyze '" + out + "' --signal shaft.x --spectrum --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  // Front outer race, N = 9: 9·f_c with f_c = ½ f_shaft (1 − γ) = 35.000 Hz at 5000 rpm.
+  const double gamma = 7.9375 * std::cos(25 * M_PI / 180) / 44.96;
+  ASSERT_TRUE(json["wave_passage_frequencies"].contains("WPF_o(N=9)")) << json.dump();
+  EXPECT_NEAR(json["wave_passage_frequencies"]["WPF_o(N=9)"].get<double>(),
+              9 * 0.5 * (5000.0 / 60) * (1 - gamma), 1e-9);
+  EXPECT_TRUE(json["wave_passage_frequencies"].contains("WPF_i(N=2)"));  // random, rear inner
 }
 
 }  // namespace

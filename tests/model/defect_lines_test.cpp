@@ -16,6 +16,7 @@
 #include "raceway/signal/peaks.hpp"
 #include "raceway/signal/spectrum.hpp"
 #include "raceway/solver/integrator.hpp"
+#include "raceway/surface/surface_model.hpp"
 
 namespace raceway {
 namespace {
@@ -264,6 +265,31 @@ TEST(DefectLines, InnerRaceWavinessLines) {
     const double line = order == 9 ? zi + run.shaft_hz : zi - run.shaft_hz;
     expect_line(s, line, "N=" + std::to_string(order) + ": iZ(f_i - f_c) ± f_i");
   }
+}
+
+// A ball with a wavy surface (even order N) → the cage frequency and its wave passage
+// frequency N·BSF (thesis §8.2.5.1); the labeller names the N·BSF peak through the surface
+// layer's wave passage list.
+TEST(DefectLines, WavyBallGivesCageAndWavePassageFrequencies) {
+  const std::string wavy =
+      "[[connector.defect]]\ntype = \"waviness\"\nsurface = \"element\"\nelements = [0]\n"
+      "orders = [4]\namplitudes = [\"0.2 um\"]\n";
+  io::Case c = io::read_case_text(thesis_case(wavy, ""), "wavy");
+  const auto waves = surface::wave_passage_frequencies(
+      c.system.bearings[0].surface.defects, c.system.bearings[0].model.geometry, 5000.0 / 60.0);
+  ASSERT_EQ(waves.size(), 1u);
+  const SteadyRun run = simulate(thesis_case(wavy, ""));
+  EXPECT_NEAR(waves[0].frequency, 4 * run.f.bsf, 1e-9);
+  const auto s = spectrum_of(run.x);
+  expect_line(s, run.f.ftf, "f_c");
+  expect_line(s, 4 * run.f.bsf, "4xBSF wave passage");
+  signal::PeakOptions options;
+  options.min_frequency = 600.0;
+  options.max_frequency = 1200.0;
+  auto peaks = signal::find_peaks(s, options);
+  ASSERT_FALSE(peaks.empty());
+  signal::label_peaks(peaks, {}, {{"WPF_e(N=4)", waves[0].frequency}});
+  EXPECT_EQ(peaks.front().label, "WPF_e(N=4)") << peaks.front().frequency << " Hz";
 }
 
 std::string misalignment(const std::string& ring, const std::string& angle) {

@@ -61,5 +61,42 @@ TEST(FaultFamilies, LabelsNearestLineWithinTolerance) {
   EXPECT_EQ(label_frequency(4.0 * shaft * 1.015, lines, 0.02), "4xf_shaft");
 }
 
+// Named frequencies (natural frequencies of a run, later wave-passage lines) share the labeller:
+// a peak near f_n1 only is "f_n1"; near both a fault line and a named frequency the fault family
+// wins (priority), even when the named one is nearer; non-positive frequencies give no line.
+TEST(NamedFrequencies, LabelPeaksBehindTheFaultFamilies) {
+  const auto bearing = io::resolve_bearing("SKF 6205-2RS JEM");
+  const double shaft = 1797.0 / 60.0;
+  const auto f = kinematics::defect_frequencies(bearing, shaft);
+  const auto families = fault_family_lines(f, shaft);
+  const std::vector<NamedFrequency> named = {{natural_frequency_name(1), 600.0},
+                                             {natural_frequency_name(2), f.bpfo * 1.004},
+                                             {"f_n3", 0.0},
+                                             {"f_n4", 1210.0}};
+  EXPECT_EQ(named[1].name, "f_n2");
+  EXPECT_EQ(named_frequency_lines(named).size(), 3u);  // f_n3 = 0 dropped
+  std::vector<Peak> peaks(5);
+  peaks[0].frequency = 600.0 * 1.006;   // within 1 % of f_n1, no family line near
+  peaks[1].frequency = f.bpfo * 1.006;  // BPFO (0.6 %) and f_n2 (0.2 %): the family wins
+  peaks[2].frequency = 1210.0 * 0.985;  // 1.5 % off f_n4: no label at 1 %
+  peaks[3].frequency = 1210.0 * 1.001;
+  peaks[4].frequency = f.bpfi;
+  label_peaks(peaks, families, named, 0.01);
+  EXPECT_EQ(peaks[0].label, "f_n1");
+  EXPECT_EQ(peaks[1].label, "BPFO");
+  EXPECT_EQ(peaks[2].label, "");
+  EXPECT_EQ(peaks[3].label, "f_n4");
+  EXPECT_EQ(peaks[4].label, "BPFI");
+  // Without the families the nearer named line labels the BPFO peak; at a chosen priority −1
+  // a named list can also go before the families.
+  label_peaks(peaks, {}, named, 0.01);
+  EXPECT_EQ(peaks[1].label, "f_n2");
+  EXPECT_EQ(peaks[4].label, "");
+  auto lines = families;
+  const auto first = named_frequency_lines(named, -1);
+  lines.insert(lines.end(), first.begin(), first.end());
+  EXPECT_EQ(label_frequency(f.bpfo * 0.998, lines), "f_n2");
+}
+
 }  // namespace
 }  // namespace raceway::signal

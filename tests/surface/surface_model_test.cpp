@@ -166,6 +166,27 @@ TEST(SurfaceModel, MisalignmentTiltTurnsWithItsRing) {
   EXPECT_NEAR(tilt[1], 1e-3 - 2e-3, 1e-18);
 }
 
+// Wave passage frequencies: N |f_c − f_o| (outer), N |f_i − f_c| (inner), N·BSF (element, even
+// N only), largest amplitudes first, orders below a tenth of the largest left out.
+TEST(SurfaceModel, WavePassageFrequencies) {
+  const auto g = thesis_bearing();
+  DefectSet d;
+  d.waviness.push_back({Surface::outer_race, {{9, 1e-6, 0.0}, {30, 0.05e-6, 0.0}}, {}});
+  d.waviness.push_back({Surface::inner_race, {{7, 0.5e-6, 0.0}}, {}});
+  d.waviness.push_back({Surface::element, {{3, 1e-6, 0.0}, {4, 1e-6, 0.0}}, {0}});
+  const double fi = 5000.0 / 60.0;
+  const double gamma = g.element_diameter * std::cos(g.contact_angle) / g.pitch_diameter;
+  const double fc = 0.5 * fi * (1 - gamma);
+  const double bsf = g.pitch_diameter / (2 * g.element_diameter) * (1 - gamma * gamma) * fi;
+  const auto lines = wave_passage_frequencies(d, g, fi);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].order, 9);
+  EXPECT_NEAR(lines[0].frequency, 9 * fc, 1e-9);
+  EXPECT_NEAR(lines[1].frequency, 7 * (fi - fc), 1e-9);
+  EXPECT_EQ(lines[2].surface, Surface::element);
+  EXPECT_NEAR(lines[2].frequency, 4 * bsf, 1e-9);
+}
+
 TEST(SurfaceModel, RejectsWhatCannotExist) {
   const auto g = thesis_bearing();
   const auto b = bearing::compile(g);

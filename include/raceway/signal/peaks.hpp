@@ -12,6 +12,16 @@
 // ±m·f_shaft sidebands (an inner-race fault turns with the shaft through the load zone); the
 // element-defect rate 2·BSF with ±m·FTF sidebands (the element turns with the cage). A peak gets
 // the name of the nearest family line within a relative tolerance, "" when none is that close.
+//
+// Named frequencies: any other source of lines goes through the same labeller as a list of
+// (name, frequency) pairs — the natural frequencies a run stores (`f_n1`, `f_n2`, …,
+// model/modes.hpp), and later e.g. the wave-passage frequencies of waviness defects. They become
+// FamilyLines of a lower priority (named_frequency_lines): among the lines within the tolerance
+// of a peak the highest priority wins (smallest `priority` value; the fault families are 0),
+// and within one priority the nearest. So a peak within 1 % of both BPFO and f_n1 is "BPFO": the
+// fault family is the diagnostic statement, and a resonance near a fault line is reported by its
+// own list (e.g. `raceway modes`). A named frequency is one line: no harmonics, no sidebands
+// (add them to the list under their own names when a source has them).
 #pragma once
 
 #include <cstddef>
@@ -46,7 +56,27 @@ std::vector<Peak> find_peaks(const Spectrum& spectrum, const PeakOptions& option
 struct FamilyLine {
   std::string label;       ///< "BPFI", "2xBPFO", "BPFI+f_shaft", "2xBSF-FTF", "3xf_shaft"
   double frequency = 0.0;  ///< [Hz]
+  /// Among the lines within tolerance the smallest value wins (then the nearest line). Fault
+  /// families: 0; named frequencies: kNamedFrequencyPriority unless the caller chooses.
+  int priority = 0;
 };
+
+/// Default priority of named frequencies: behind the fault families.
+inline constexpr int kNamedFrequencyPriority = 1;
+
+/// A frequency with a name from any source other than the bearing kinematics (natural
+/// frequencies "f_n1", …; wave-passage frequencies of a waviness defect, …).
+struct NamedFrequency {
+  std::string name;
+  double frequency = 0.0;  ///< [Hz]; a value ≤ 0 or not finite gives no line
+};
+
+/// One line per named frequency, at `priority`; non-positive and non-finite frequencies dropped.
+std::vector<FamilyLine> named_frequency_lines(const std::vector<NamedFrequency>& frequencies,
+                                              int priority = kNamedFrequencyPriority);
+
+/// The name of natural frequency k (1-based) in labels and results files: "f_n1", "f_n2", …
+std::string natural_frequency_name(int k);
 
 struct FamilyOptions {
   int harmonics = 5;        ///< n = 1 … harmonics for every family (BSF: 1 … 2·harmonics)
@@ -59,12 +89,18 @@ struct FamilyOptions {
 std::vector<FamilyLine> fault_family_lines(const kinematics::DefectFrequencies& frequencies,
                                            double shaft_hz, const FamilyOptions& options = {});
 
-/// Label of the nearest line within |f − f_line| ≤ relative_tolerance · f_line; "" if none.
+/// Label of the line within |f − f_line| ≤ relative_tolerance · f_line of the highest priority
+/// (smallest `priority`), the nearest of those; "" if none.
 std::string label_frequency(double frequency, const std::vector<FamilyLine>& lines,
                             double relative_tolerance = 0.01);
 
 /// Set the label of every peak (label_frequency with the same tolerance).
 void label_peaks(std::vector<Peak>& peaks, const std::vector<FamilyLine>& lines,
                  double relative_tolerance = 0.01);
+
+/// Label with the fault-family lines and extra named frequencies together (the named ones at
+/// kNamedFrequencyPriority, i.e. a family line within tolerance wins). Either list may be empty.
+void label_peaks(std::vector<Peak>& peaks, const std::vector<FamilyLine>& family_lines,
+                 const std::vector<NamedFrequency>& named, double relative_tolerance = 0.01);
 
 }  // namespace raceway::signal

@@ -155,6 +155,23 @@ struct RingAngles {
 void extra_clearance(const SurfaceModel& model, const RingAngles& angles,
                      std::span<double> clearance, std::span<double> clearance_rate = {});
 
+/// A waviness's wave passage frequency, for labelling spectra (thesis §4.3.1 and §8.2.4–8.2.5):
+/// the rate at which one element meets the waves of order N — outer race N |f_c − f_o|, inner
+/// race N |f_i − f_c|, element (even N) N·BSF. The lines a bearing shows are combinations of
+/// these with Z (Yhland; DESIGN.md §2), and the fault-family labels cover those.
+struct WavePassage {
+  Surface surface;
+  int order;
+  double frequency;  ///< [Hz]
+};
+
+/// Wave passage frequencies of the listed waviness orders at ring speeds f_i, f_o [Hz]: per
+/// surface the orders whose amplitude is at least a tenth of that surface's largest, at most 10
+/// (a random waviness of hundreds of orders would otherwise label everything).
+std::vector<WavePassage> wave_passage_frequencies(const DefectSet& defects,
+                                                  const geometry::BearingGeometry& geometry,
+                                                  double inner_ring_hz, double outer_ring_hz = 0.0);
+
 /// Misalignment tilt to add to u's (θx, θy) [rad] (inner minus outer, each turned with its ring).
 std::array<double, 2> ring_tilt(const SurfaceModel& model, const RingAngles& angles);
 

@@ -1,0 +1,705 @@
+#include "report_data.hpp"
+
+#include <fmt/core.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+
+#include "raceway/core/error.hpp"
+#include "raceway/io/bearing_config.hpp"
+#include "raceway/io/results_file.hpp"
+#include "raceway/io/table_reader.hpp"
+#include "raceway/kinematics/frequencies.hpp"
+#include "raceway/signal/envelope.hpp"
+#include "raceway/signal/peaks.hpp"
+#include "raceway/signal/spectrum.hpp"
+#include "raceway/signal/statistics.hpp"
+
+namespace raceway::app {
+namespace {
+
+using nlohmann::json;
+
+const SourceLocation command_line{"<command line>", 0};
+constexpr const char* kCurveHeader = "load [N],deflection [m],tangent_stiffness [N/m],transition";
+constexpr double kTwoPi = 6.283185307179586;
+
+// A figure is a few hundred pixels wide: more points than that only make the JSON and the SVG
+// large. Min/max per bucket keeps the visible envelope of a vibration trace; a spectrum keeps
+// each bucket's largest bin so that no peak disappears.
+constexpr std::size_t kTimeBuckets = 3000;
+constexpr std::size_t kSpectrumPoints = 4000;
+constexpr std::size_t kOrbitPoints = 20000;
+constexpr std::size_t kElementTimeBins = 600;
+constexpr std::size_t kHistogramBins = 50;
+constexpr std::size_t kLabelledPeaks = 10;
+
+// Samples [0, n) of t and v, min/max decimated to at most 2 * kTimeBuckets points.
+json decimate_minmax(const std::vector<double>& t, const std::vector<double>& v, std::size_t n) {
+  std::vector<double> to, vo;
+  if (n <= 2 * kTimeBuckets) {
+    to.assign(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(n));
+    vo.assign(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n));
+  } else {
+    const std::size_t bucket = (n + kTimeBuckets - 1) / kTimeBuckets;
+    for (std::size_t start = 0; start < n; start += bucket) {
+      const std::size_t end = std::min(n, start + bucket);
+      std::size_t lo = start, hi = start;
+      for (std::size_t i = start; i < end; ++i) {
+        if (v[i] < v[lo]) lo = i;
+        if (v[i] > v[hi]) hi = i;
+      }
+      const std::size_t first = std::min(lo, hi), second = std::max(lo, hi);
+      to.push_back(t[first]);
+      vo.push_back(v[first]);
+      if (second != first) {
+        to.push_back(t[second]);
+        vo.push_back(v[second]);
+      }
+    }
+  }
+  return {{"t", to}, {"v", vo}};
+}
+
+// Bins of `s` with lo <= f <= hi, each bucket of bins reduced to its largest.
+json decimate_spectrum(const signal::Spectrum& s, double lo, double hi) {
+  std::vector<std::size_t> bins;
+  for (std::size_t k = 0; k < s.frequency.size(); ++k) {
+    if (s.frequency[k] >= lo && s.frequency[k] <= hi) bins.push_back(k);
+  }
+  std::vector<double> f, a;
+  const std::size_t bucket =
+      std::max<std::size_t>(1, (bins.size() + kSpectrumPoints - 1) / kSpectrumPoints);
+  for (std::size_t start = 0; start < bins.size(); start += bucket) {
+    std::size_t best = bins[start];
+    for (std::size_t i = start; i < std::min(bins.size(), start + bucket); ++i) {
+      if (s.value[bins[i]] > s.value[best]) best = bins[i];
+    }
+    f.push_back(s.frequency[best]);
+    a.push_back(s.value[best]);
+  }
+  return {{"f", f}, {"a", a}};
+}
+
+json peaks_json(const std::vector<signal::Peak>& peaks) {
+  json out = json::array();
+  for (const auto& p : peaks) {
+    out.push_back({{"f", p.frequency}, {"a", p.amplitude}, {"label", p.label}});
+  }
+  return out;
+}
+
+// Marker lines of the fault families up to max_frequency: fundamentals and harmonics n = 1…5
+// (the sidebands are in the labels, they would crowd the plot as lines).
+json family_markers(const kinematics::DefectFrequencies& f, double shaft_hz, double max_frequency) {
+  const std::pair<const char*, double> families[] = {{"f_shaft", shaft_hz},
+                                                     {"FTF", f.ftf},
+                                                     {"BPFO", f.bpfo},
+                                                     {"BPFI", f.bpfi},
+                                                     {"2xBSF", f.element_defect}};
+  json out = json::array();
+  for (const auto& [name, base] : families) {
+    json lines = json::array();
+    for (int n = 1; n <= 5 && base > 0.0 && n * base <= max_frequency; ++n) {
+      lines.push_back(n * base);
+    }
+    out.push_back({{"name", name}, {"frequency", base}, {"lines", lines}});
+  }
+  return out;
+}
+
+std::string format_number(double v, const char* unit) {
+  return fmt::format("{:.6g} {}", v, unit);
+}
+
+// Which bearing and speed label the peaks. The resolved configuration stored in the file names
+// the bearing connectors and their bodies; the inner body's recorded `<body>.speed` channel
+// gives the ring speed (mean, so a run-up is labelled at its average speed, which the note
+// says). Returns nullopt with the reason when no label is possible.
+struct Labelling {
+  geometry::BearingGeometry bearing;
+  std::string connector;
+  kinematics::DefectFrequencies frequencies;
+  double shaft_hz = 0.0;
+  bool speed_varies = false;
+};
+
+double channel_mean(const std::vector<double>& v, std::size_t n) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) sum += v[i];
+  return n > 0 ? sum / static_cast<double>(n) : 0.0;
+}
+
+std::optional<Labelling> find_labelling(const io::ResultsData& data, std::size_t n,
+                                        std::string& why_not) {
+  const auto text = data.text_attributes.find("config_text");
+  if (text == data.text_attributes.end() || text->second.empty()) {
+    why_not = "the file holds no configuration (config_text)";
+    return std::nullopt;
+  }
+  const auto path_it = data.text_attributes.find("config_path");
+  const std::string origin = path_it != data.text_attributes.end() ? path_it->second : data.path;
+  toml::table root;
+  try {
+    root = toml::parse(text->second, origin);
+  } catch (const toml::parse_error& error) {
+    why_not = fmt::format("the stored configuration does not parse: {}", error.description());
+    return std::nullopt;
+  }
+  const auto find_channel = [&](const std::string& name) -> const std::vector<double>* {
+    for (std::size_t c = 0; c < data.channels.size(); ++c) {
+      if (data.channels[c].name == name) return &data.values[c];
+    }
+    return nullptr;
+  };
+  const toml::array* connectors = root["connector"].as_array();
+  if (connectors == nullptr) {
+    why_not = "the configuration has no [[connector]]";
+    return std::nullopt;
+  }
+  std::string reason = "no bearing connector with a spinning body";
+  for (const auto& node : *connectors) {
+    const toml::table* c = node.as_table();
+    if (c == nullptr || c->get_as<std::string>("type") == nullptr ||
+        **c->get_as<std::string>("type") != "bearing") {
+      continue;
+    }
+    const toml::table* bearing_table = c->get_as<toml::table>("bearing");
+    const toml::array* between = c->get_as<toml::array>("between");
+    if (bearing_table == nullptr || between == nullptr || between->size() != 2) continue;
+    const auto inner = between->get_as<std::string>(0);
+    const auto outer = between->get_as<std::string>(1);
+    if (inner == nullptr || outer == nullptr) continue;
+    const auto* inner_speed = find_channel(**inner + ".speed");
+    const auto* outer_speed = find_channel(**outer + ".speed");
+    if (inner_speed == nullptr && outer_speed == nullptr) continue;
+    Labelling l;
+    try {
+      io::TableReader reader(*bearing_table, origin, "connector.bearing");
+      std::optional<io::TableReader> material;
+      if (const toml::table* m = root.get_as<toml::table>("material")) {
+        material.emplace(*m, origin, "material");
+      }
+      l.bearing =
+          io::read_bearing(reader, io::Catalogue::builtin(), material ? &*material : nullptr);
+    } catch (const std::exception& error) {
+      reason =
+          fmt::format("the bearing of the stored configuration cannot be read: {}", error.what());
+      continue;
+    }
+    const auto* speed = inner_speed != nullptr ? inner_speed : outer_speed;
+    const double hz = channel_mean(*speed, n) / kTwoPi;
+    if (!(std::abs(hz) > 0.0)) {
+      reason = "the bearing's rings do not turn";
+      continue;
+    }
+    const auto [lo, hi] = std::minmax_element(speed->begin(), speed->begin() + n);
+    l.speed_varies = (*hi - *lo) > 1e-3 * std::abs(hz * kTwoPi);
+    if (const auto* name = c->get_as<std::string>("name")) l.connector = **name;
+    l.shaft_hz = std::abs(hz);
+    l.frequencies = inner_speed != nullptr ? kinematics::defect_frequencies(l.bearing, hz)
+                                           : kinematics::defect_frequencies(l.bearing, 0.0, hz);
+    return l;
+  }
+  why_not = reason;
+  return std::nullopt;
+}
+
+// The recorded channels of rigid body B's DOF d are B.d, B.velocity.d, B.acceleration.d
+// (cmd_run.cpp); a base body records B.displacement.d instead, so B.d marks a rigid body.
+struct ChannelIndex {
+  const io::ResultsData& data;
+  std::optional<std::size_t> find(const std::string& name) const {
+    for (std::size_t c = 0; c < data.channels.size(); ++c) {
+      if (data.channels[c].name == name) return c;
+    }
+    return std::nullopt;
+  }
+};
+
+const char* const kTranslations[] = {"x", "y", "z"};
+
+json results_metadata(const io::ResultsData& data, std::size_t n, double sample_rate) {
+  const auto text = [&](const char* key) {
+    const auto it = data.text_attributes.find(key);
+    return it == data.text_attributes.end() ? std::string("—") : it->second;
+  };
+  const auto number = [&](const char* key) -> std::optional<double> {
+    const auto it = data.numeric_attributes.find(key);
+    if (it == data.numeric_attributes.end()) return std::nullopt;
+    return it->second;
+  };
+  json rows = json::array();
+  rows.push_back({"results file", data.path});
+  rows.push_back({"program version", text("program_version")});
+  rows.push_back({"config path", text("config_path")});
+  const auto complete = number("complete");
+  rows.push_back({"complete", complete ? (*complete == 1.0 ? "yes" : "no") : "—"});
+  rows.push_back({"status", text("status")});
+  const auto duration = number("duration");
+  rows.push_back({"duration", duration ? format_number(*duration, "s") : "—"});
+  const double recorded = data.time.empty() ? 0.0 : data.time.back() - data.time.front();
+  rows.push_back({"recorded", fmt::format("{:.6g} s, {} samples, {} channels", recorded,
+                                          data.time.size(), data.channels.size())});
+  if (n < data.time.size()) {
+    rows.push_back({"analysed", fmt::format("first {} samples (the rest is not finite)", n)});
+  }
+  rows.push_back({"sample rate", format_number(sample_rate, "Hz")});
+  if (const auto it = data.text_attributes.find("excitation");
+      it != data.text_attributes.end() && it->second != "none") {
+    rows.push_back({"excitation", it->second});
+  }
+  if (data.text_attributes.count("integrator") != 0) {
+    rows.push_back({"integrator", text("integrator")});
+  }
+  if (const auto wall = number("wall_time")) {
+    rows.push_back({"wall time", format_number(*wall, "s")});
+  }
+  return rows;
+}
+
+}  // namespace
+
+bool is_curve_csv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string first;
+  if (!in || !std::getline(in, first)) return false;
+  if (!first.empty() && first.back() == '\r') first.pop_back();
+  return first == kCurveHeader;
+}
+
+json results_report_data(const std::string& path, const ReportDataOptions& options) {
+  const io::ResultsData data = io::read_results(path);
+  const ChannelIndex index{data};
+  if (data.time.size() < 2) {
+    throw InputError({path, 0}, "time", std::to_string(data.time.size()) + " samples",
+                     "too few samples to report", "a results file with at least 2 samples");
+  }
+
+  // Rigid bodies, in file order: B with channels B.d and B.velocity.d for some DOF d.
+  std::vector<std::string> rigid_bodies;
+  for (const auto& c : data.channels) {
+    for (const char* d : kTranslations) {
+      const std::string suffix = std::string(".velocity.") + d;
+      if (c.name.size() <= suffix.size() || !c.name.ends_with(suffix)) continue;
+      const std::string b = c.name.substr(0, c.name.size() - suffix.size());
+      if (index.find(b + "." + d) &&
+          std::find(rigid_bodies.begin(), rigid_bodies.end(), b) == rigid_bodies.end()) {
+        rigid_bodies.push_back(b);
+      }
+    }
+  }
+
+  // Analysis signal: --signal, else the first absolute acceleration of a rigid body (what an
+  // accelerometer on the machine would give, and what condition monitoring analyses).
+  std::optional<std::size_t> signal_channel;
+  std::string body;
+  if (!options.signal.empty()) {
+    data.signal(options.signal);  // InputError listing the channels when absent
+    signal_channel = index.find(options.signal);
+    // A signal of a body (B.x, B.acceleration.y, …) also picks that body for the orbit.
+    for (const auto& b : rigid_bodies) {
+      if (options.signal.starts_with(b + ".") && b.size() > body.size()) body = b;
+    }
+  } else {
+    for (std::size_t c = 0; c < data.channels.size() && !signal_channel; ++c) {
+      for (const auto& b : rigid_bodies) {
+        for (const char* d : kTranslations) {
+          if (!signal_channel && data.channels[c].name == b + ".acceleration." + d) {
+            signal_channel = c;
+            body = b;
+          }
+        }
+      }
+    }
+    if (!signal_channel) {
+      throw InputError({path, 0}, "--signal", "", "no rigid-body acceleration recorded",
+                       "--signal NAME with one of the file's channels");
+    }
+  }
+  const io::Channel& signal_info = data.channels[*signal_channel];
+  if (!options.body.empty()) {
+    if (std::find(rigid_bodies.begin(), rigid_bodies.end(), options.body) == rigid_bodies.end()) {
+      std::string known;
+      for (const auto& b : rigid_bodies) known += (known.empty() ? "" : ", ") + b;
+      throw InputError({path, 0}, "--body", "\"" + options.body + "\"",
+                       "no rigid body of that name is recorded",
+                       known.empty() ? "a file with a rigid body" : known);
+    }
+    body = options.body;
+  }
+  // A signal of no body (a bearing force) still gets the orbit of the first body.
+  if (body.empty() && !rigid_bodies.empty()) body = rigid_bodies.front();
+
+  // A diverged run ends in non-finite samples: analyse the finite prefix of what is plotted.
+  std::vector<std::size_t> used{*signal_channel};
+  for (const char* d : kTranslations) {
+    if (body.empty()) break;
+    if (auto c = index.find(body + "." + d)) used.push_back(*c);
+    if (auto c = index.find(body + ".velocity." + d)) used.push_back(*c);
+  }
+  std::size_t n = data.time.size();
+  for (std::size_t c : used) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(data.values[c][i])) {
+        n = i;
+        break;
+      }
+    }
+  }
+  if (n < 2) {
+    throw ComputeError(
+        fmt::format("{}: {} has fewer than 2 finite samples", path, signal_info.name));
+  }
+  double sample_rate = static_cast<double>(n - 1) / (data.time[n - 1] - data.time[0]);
+  if (const auto it = data.numeric_attributes.find("sample_rate");
+      it != data.numeric_attributes.end() && it->second > 0.0) {
+    sample_rate = it->second;
+  }
+  const std::vector<double> x(
+      data.values[*signal_channel].begin(),
+      data.values[*signal_channel].begin() + static_cast<std::ptrdiff_t>(n));
+
+  json figures = json::array();
+
+  // Time signals: the body's displacements, then the analysed signal.
+  {
+    json panels = json::array();
+    if (!body.empty()) {
+      json traces = json::array();
+      for (const char* d : kTranslations) {
+        if (auto c = index.find(body + "." + d)) {
+          json trace = decimate_minmax(data.time, data.values[*c], n);
+          trace["label"] = data.channels[*c].name;
+          // The static deflection (microns) would flatten the vibration (nanometres) to a line:
+          // displacements are drawn about their mean, which the legend gives.
+          trace["mean"] = channel_mean(data.values[*c], n);
+          traces.push_back(trace);
+        }
+      }
+      if (!traces.empty()) {
+        panels.push_back({{"quantity", body + " displacement about the mean"},
+                          {"unit", "m"},
+                          {"traces", traces}});
+      }
+    }
+    json trace = decimate_minmax(data.time, data.values[*signal_channel], n);
+    trace["label"] = signal_info.name;
+    panels.push_back({{"quantity", signal_info.name},
+                      {"unit", signal_info.unit},
+                      {"traces", json::array({trace})}});
+    figures.push_back({{"id", "time"},
+                       {"type", "time"},
+                       {"title", "Time signals" + (body.empty() ? "" : " of " + body)},
+                       {"panels", panels}});
+  }
+
+  // Labels.
+  std::string labels_note;
+  const auto labelling = find_labelling(data, n, labels_note);
+  json labels_json = nullptr;
+  std::vector<signal::FamilyLine> family_lines;
+  if (labelling) {
+    family_lines = signal::fault_family_lines(labelling->frequencies, labelling->shaft_hz);
+    const auto& f = labelling->frequencies;
+    labels_json = {{"bearing", labelling->bearing.name},
+                   {"connector", labelling->connector},
+                   {"shaft_hz", labelling->shaft_hz},
+                   {"speed_varies", labelling->speed_varies},
+                   {"fault_frequencies",
+                    {{"f_shaft", labelling->shaft_hz},
+                     {"ftf", f.ftf},
+                     {"bpfo", f.bpfo},
+                     {"bpfi", f.bpfi},
+                     {"bsf", f.bsf},
+                     {"element_defect", f.element_defect}}}};
+  }
+
+  // Amplitude spectrum (flat-top: the amplitudes read off the plot are right within 0.02 %).
+  const double nyquist = 0.5 * sample_rate;
+  {
+    const auto spectrum = signal::amplitude_spectrum(x, sample_rate, signal::Window::flattop);
+    // Flat-top main lobe is ±5 bins wide: start the peak search above the mean's leakage.
+    auto peaks = signal::find_peaks(
+        spectrum, {.max_peaks = kLabelledPeaks, .min_frequency = 6.0 * spectrum.resolution});
+    double zoom = nyquist;
+    if (labelling) {
+      signal::label_peaks(peaks, family_lines);
+      zoom = std::min(nyquist,
+                      std::max(6.0 * labelling->frequencies.bpfi, 12.0 * labelling->shaft_hz));
+    }
+    json figure = {{"id", "spectrum"},
+                   {"type", "spectrum"},
+                   {"title", "Amplitude spectrum of " + signal_info.name},
+                   {"signal", signal_info.name},
+                   {"unit", signal_info.unit},
+                   {"window", "flattop"},
+                   {"resolution", spectrum.resolution},
+                   {"full", decimate_spectrum(spectrum, 0.0, nyquist)},
+                   {"zoom", decimate_spectrum(spectrum, 0.0, zoom)},
+                   {"zoom_max", zoom},
+                   {"peaks", peaks_json(peaks)},
+                   {"labels", labels_json},
+                   {"labels_note", labels_note}};
+    if (labelling) {
+      figure["families"] = family_markers(labelling->frequencies, labelling->shaft_hz, zoom);
+    }
+    figures.push_back(figure);
+  }
+
+  // Envelope spectrum, band by the fast kurtogram (needs 512 samples).
+  if (n >= 512) {
+    const auto envelope = signal::envelope_spectrum(x, sample_rate);
+    // Below 5 Hz is the envelope mean's leakage and drift; above the band width is nothing.
+    const double hi = envelope.band.width();
+    auto peaks = signal::find_peaks(
+        envelope.spectrum,
+        {.max_peaks = kLabelledPeaks, .min_frequency = 5.0, .max_frequency = hi});
+    double shown = hi;
+    if (labelling) {
+      signal::label_peaks(peaks, family_lines);
+      shown = std::min(hi, std::max(6.0 * labelling->frequencies.bpfi, 12.0 * labelling->shaft_hz));
+    }
+    json figure = {{"id", "envelope"},
+                   {"type", "envelope"},
+                   {"title", "Envelope spectrum of " + signal_info.name},
+                   {"signal", signal_info.name},
+                   {"unit", signal_info.unit},
+                   {"band",
+                    {{"low", envelope.band.low},
+                     {"high", envelope.band.high},
+                     {"spectral_kurtosis", envelope.band_kurtosis}}},
+                   {"resolution", envelope.spectrum.resolution},
+                   {"spectrum", decimate_spectrum(envelope.spectrum, 0.0, shown)},
+                   {"max_frequency", shown},
+                   {"peaks", peaks_json(peaks)},
+                   {"labels", labels_json},
+                   {"labels_note", labels_note}};
+    if (labelling) {
+      figure["families"] = family_markers(labelling->frequencies, labelling->shaft_hz, shown);
+    }
+    figures.push_back(figure);
+  }
+
+  // Orbit (x against y) of the body, or the phase plane of its first DOF.
+  if (!body.empty()) {
+    const auto bx = index.find(body + ".x");
+    const auto by = index.find(body + ".y");
+    const std::size_t stride = (n + kOrbitPoints - 1) / kOrbitPoints;
+    const auto strided = [&](std::size_t c) {
+      std::vector<double> out;
+      for (std::size_t i = 0; i < n; i += stride) out.push_back(data.values[c][i]);
+      return out;
+    };
+    if (bx && by) {
+      figures.push_back({{"id", "orbit"},
+                         {"type", "orbit"},
+                         {"title", "Orbit of " + body},
+                         {"x", {{"label", body + ".x"}, {"unit", "m"}, {"v", strided(*bx)}}},
+                         {"y", {{"label", body + ".y"}, {"unit", "m"}, {"v", strided(*by)}}}});
+    } else {
+      for (const char* d : kTranslations) {
+        const auto q = index.find(body + "." + d);
+        const auto v = index.find(body + ".velocity." + d);
+        if (!q || !v) continue;
+        figures.push_back(
+            {{"id", "phase_plane"},
+             {"type", "orbit"},
+             {"title", fmt::format("Phase plane of {}.{}", body, d)},
+             {"x", {{"label", body + "." + d}, {"unit", "m"}, {"v", strided(*q)}}},
+             {"y", {{"label", body + ".velocity." + d}, {"unit", "m/s"}, {"v", strided(*v)}}}});
+        break;
+      }
+    }
+  }
+
+  // Bearing loads: largest element load of every bearing over time, and the per-element loads
+  // (element × time, largest in each time bin) of the first bearing that recorded them.
+  {
+    json bearings = json::array();
+    json elements = nullptr;
+    const std::string suffix = ".max_element_load";
+    for (std::size_t c = 0; c < data.channels.size(); ++c) {
+      const std::string& name = data.channels[c].name;
+      if (!name.ends_with(suffix) || name.size() == suffix.size()) continue;
+      const std::string bearing = name.substr(0, name.size() - suffix.size());
+      json trace = decimate_minmax(data.time, data.values[c], n);
+      trace["label"] = bearing;
+      bearings.push_back(trace);
+      if (!elements.is_null()) continue;
+      std::vector<std::size_t> element_channels;
+      while (auto e =
+                 index.find(fmt::format("{}.element_{}.load", bearing, element_channels.size()))) {
+        element_channels.push_back(*e);
+      }
+      if (element_channels.empty()) continue;
+      const std::size_t bins = std::min(n, kElementTimeBins);
+      std::vector<double> edges(bins + 1);
+      json loads = json::array();
+      for (std::size_t e : element_channels) {
+        std::vector<double> row(bins, 0.0);
+        for (std::size_t b = 0; b < bins; ++b) {
+          const std::size_t i0 = b * n / bins, i1 = std::max(i0 + 1, (b + 1) * n / bins);
+          double m = 0.0;
+          for (std::size_t i = i0; i < i1; ++i) {
+            if (std::isfinite(data.values[e][i])) m = std::max(m, data.values[e][i]);
+          }
+          row[b] = m;
+          edges[b] = data.time[i0];
+        }
+        loads.push_back(row);
+      }
+      edges[bins] = data.time[n - 1];
+      elements = {{"bearing", bearing}, {"time_edges", edges}, {"loads", loads}};
+    }
+    if (!bearings.empty()) {
+      figures.push_back({{"id", "bearing_loads"},
+                         {"type", "loads"},
+                         {"title", "Bearing load distribution over time"},
+                         {"bearings", bearings},
+                         {"elements", elements}});
+    }
+  }
+
+  // Histogram (probability density) with the Gaussian of the same mean and σ.
+  {
+    const auto s = signal::compute_statistics(x);
+    const auto h = signal::histogram(x, kHistogramBins);
+    std::vector<double> density(h.counts.size(), 0.0);
+    const double width = h.edges.back() - h.edges.front();
+    for (std::size_t b = 0; b < h.counts.size(); ++b) {
+      const double bin = h.edges[b + 1] - h.edges[b];
+      density[b] = bin > 0.0 ? static_cast<double>(h.counts[b]) / (s.count * bin) : 0.0;
+    }
+    std::vector<double> gx, gy;
+    if (s.standard_deviation > 0.0) {
+      const double lo = std::min(h.edges.front(), s.mean - 4.0 * s.standard_deviation);
+      const double hi = std::max(h.edges.back(), s.mean + 4.0 * s.standard_deviation);
+      for (int i = 0; i <= 200; ++i) {
+        const double v = lo + (hi - lo) * i / 200.0;
+        const double z = (v - s.mean) / s.standard_deviation;
+        gx.push_back(v);
+        gy.push_back(std::exp(-0.5 * z * z) / (s.standard_deviation * std::sqrt(kTwoPi)));
+      }
+    }
+    figures.push_back({{"id", "histogram"},
+                       {"type", "histogram"},
+                       {"title", "Histogram of " + signal_info.name},
+                       {"signal", signal_info.name},
+                       {"unit", signal_info.unit},
+                       {"edges", h.edges},
+                       {"density", density},
+                       {"range", width},
+                       {"gauss", {{"x", gx}, {"pdf", gy}}},
+                       {"statistics",
+                        {{"mean", s.mean},
+                         {"standard_deviation", s.standard_deviation},
+                         {"rms", s.rms},
+                         {"crest_factor", s.crest_factor},
+                         {"skewness", s.skewness},
+                         {"kurtosis", s.kurtosis},
+                         {"share_beyond_3_sigma", s.share_beyond_3_sigma}}}});
+  }
+
+  json metadata = results_metadata(data, n, sample_rate);
+  metadata.push_back({"analysed signal", signal_info.name + " [" + signal_info.unit + "]"});
+  if (labelling) {
+    metadata.push_back({"fault-family labels",
+                        fmt::format("{} ({}) at {:.6g} Hz shaft speed{}", labelling->bearing.name,
+                                    labelling->connector, labelling->shaft_hz,
+                                    labelling->speed_varies ? " (mean of a varying speed)" : "")});
+  } else {
+    metadata.push_back({"fault-family labels", "none: " + labels_note});
+  }
+  const auto config_path = data.text_attributes.find("config_path");
+  return {
+      {"kind", "run"},
+      {"title", "Raceway report: " +
+                    (config_path != data.text_attributes.end() ? config_path->second : data.path)},
+      {"source", data.path},
+      {"metadata", metadata},
+      {"figures", figures}};
+}
+
+json curve_report_data(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0}, "RESULTS", "\"" + path + "\"", "cannot open the file");
+  std::string line;
+  std::getline(in, line);
+  std::vector<double> load, deflection, stiffness;
+  json transitions = json::array();
+  int line_number = 1;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<std::string> fields;
+    std::size_t start = 0;
+    // The transition label is the last field and may hold commas ("gap (front, rear)").
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t comma = line.find(',', start);
+      if (comma == std::string::npos) break;
+      fields.push_back(line.substr(start, comma - start));
+      start = comma + 1;
+    }
+    fields.push_back(line.substr(start));
+    if (fields.size() != 4) {
+      throw InputError({path, line_number}, "row", "\"" + line + "\"",
+                       fmt::format("{} fields, the header has 4", fields.size()),
+                       "a CSV written by `raceway curve -o`");
+    }
+    const auto number = [&](const std::string& field, const char* column) {
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(field, &used);
+        if (used == field.size()) return v;
+      } catch (const std::exception&) {
+      }
+      throw InputError({path, line_number}, column, "\"" + field + "\"", "not a number",
+                       "a number in SI units");
+    };
+    const double l = number(fields[0], "load [N]");
+    const double d = number(fields[1], "deflection [m]");
+    if (!fields[3].empty()) {
+      transitions.push_back({{"label", fields[3]}, {"load", l}, {"deflection", d}});
+    } else {
+      load.push_back(l);
+      deflection.push_back(d);
+      stiffness.push_back(number(fields[2], "tangent_stiffness [N/m]"));
+    }
+  }
+  if (load.size() < 2) {
+    throw InputError({path, 0}, "rows", std::to_string(load.size()), "too few curve points",
+                     "a CSV written by `raceway curve -o` (>= 2 points)");
+  }
+  const auto [lmin, lmax] = std::minmax_element(load.begin(), load.end());
+  json metadata = json::array();
+  metadata.push_back({"curve file", path});
+  metadata.push_back({"kind", "axial load–deflection curve (raceway curve)"});
+  metadata.push_back({"points", std::to_string(load.size())});
+  metadata.push_back({"load range", fmt::format("{:.6g} N to {:.6g} N", *lmin, *lmax)});
+  std::string names;
+  for (const auto& t : transitions) {
+    names += (names.empty() ? "" : "; ") +
+             fmt::format("{} at {:.6g} N", t["label"].get<std::string>(), t["load"].get<double>());
+  }
+  metadata.push_back({"transitions", names.empty() ? "none in the range" : names});
+  json figure = {{"id", "load_deflection"},
+                 {"type", "curve"},
+                 {"title", "Axial load–deflection curve"},
+                 {"load", load},
+                 {"deflection", deflection},
+                 {"stiffness", stiffness},
+                 {"transitions", transitions}};
+  return {{"kind", "curve"},
+          {"title", "Raceway report: " + path},
+          {"source", path},
+          {"metadata", metadata},
+          {"figures", json::array({figure})}};
+}
+
+}  // namespace raceway::app
