@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/io/bearing_config.hpp"
+#include "raceway/io/results_file.hpp"
 #include "raceway/io/signal_input.hpp"
 #include "raceway/kinematics/frequencies.hpp"
 #include "raceway/signal/envelope.hpp"
@@ -21,6 +22,7 @@
 #include "raceway/signal/peaks.hpp"
 #include "raceway/signal/spectrum.hpp"
 #include "raceway/signal/statistics.hpp"
+#include "results_labelling.hpp"
 
 namespace raceway::app {
 namespace {
@@ -298,6 +300,16 @@ void run(const Options& o) {
   } else if (!o.speed.empty()) {
     throw InputError(command_line, "--speed", "\"" + o.speed + "\"",
                      "a speed labels peaks only together with a bearing", "--bearing B --speed S");
+  } else if (input.scalars.count("complete") != 0) {
+    // A Raceway results file knows its bearing and speed: the run's configuration and its
+    // recorded speed channel label the peaks (as `raceway report` does).
+    std::string why_not;
+    const io::ResultsData data = io::read_results(o.file);
+    const std::size_t n = data.time.size();
+    if (const auto labelling = find_labelling(data, n, why_not)) {
+      bearing = labelling->bearing;
+      shaft_hz = labelling->shaft_hz;
+    }
   }
 
   nlohmann::json j = {

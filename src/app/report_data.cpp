@@ -18,6 +18,7 @@
 #include "raceway/signal/peaks.hpp"
 #include "raceway/signal/spectrum.hpp"
 #include "raceway/signal/statistics.hpp"
+#include "results_labelling.hpp"
 
 namespace raceway::app {
 namespace {
@@ -114,99 +115,6 @@ json family_markers(const kinematics::DefectFrequencies& f, double shaft_hz, dou
 
 std::string format_number(double v, const char* unit) {
   return fmt::format("{:.6g} {}", v, unit);
-}
-
-// Which bearing and speed label the peaks. The resolved configuration stored in the file names
-// the bearing connectors and their bodies; the inner body's recorded `<body>.speed` channel
-// gives the ring speed (mean, so a run-up is labelled at its average speed, which the note
-// says). Returns nullopt with the reason when no label is possible.
-struct Labelling {
-  geometry::BearingGeometry bearing;
-  std::string connector;
-  kinematics::DefectFrequencies frequencies;
-  double shaft_hz = 0.0;
-  bool speed_varies = false;
-};
-
-double channel_mean(const std::vector<double>& v, std::size_t n) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i) sum += v[i];
-  return n > 0 ? sum / static_cast<double>(n) : 0.0;
-}
-
-std::optional<Labelling> find_labelling(const io::ResultsData& data, std::size_t n,
-                                        std::string& why_not) {
-  const auto text = data.text_attributes.find("config_text");
-  if (text == data.text_attributes.end() || text->second.empty()) {
-    why_not = "the file holds no configuration (config_text)";
-    return std::nullopt;
-  }
-  const auto path_it = data.text_attributes.find("config_path");
-  const std::string origin = path_it != data.text_attributes.end() ? path_it->second : data.path;
-  toml::table root;
-  try {
-    root = toml::parse(text->second, origin);
-  } catch (const toml::parse_error& error) {
-    why_not = fmt::format("the stored configuration does not parse: {}", error.description());
-    return std::nullopt;
-  }
-  const auto find_channel = [&](const std::string& name) -> const std::vector<double>* {
-    for (std::size_t c = 0; c < data.channels.size(); ++c) {
-      if (data.channels[c].name == name) return &data.values[c];
-    }
-    return nullptr;
-  };
-  const toml::array* connectors = root["connector"].as_array();
-  if (connectors == nullptr) {
-    why_not = "the configuration has no [[connector]]";
-    return std::nullopt;
-  }
-  std::string reason = "no bearing connector with a spinning body";
-  for (const auto& node : *connectors) {
-    const toml::table* c = node.as_table();
-    if (c == nullptr || c->get_as<std::string>("type") == nullptr ||
-        **c->get_as<std::string>("type") != "bearing") {
-      continue;
-    }
-    const toml::table* bearing_table = c->get_as<toml::table>("bearing");
-    const toml::array* between = c->get_as<toml::array>("between");
-    if (bearing_table == nullptr || between == nullptr || between->size() != 2) continue;
-    const auto inner = between->get_as<std::string>(0);
-    const auto outer = between->get_as<std::string>(1);
-    if (inner == nullptr || outer == nullptr) continue;
-    const auto* inner_speed = find_channel(**inner + ".speed");
-    const auto* outer_speed = find_channel(**outer + ".speed");
-    if (inner_speed == nullptr && outer_speed == nullptr) continue;
-    Labelling l;
-    try {
-      io::TableReader reader(*bearing_table, origin, "connector.bearing");
-      std::optional<io::TableReader> material;
-      if (const toml::table* m = root.get_as<toml::table>("material")) {
-        material.emplace(*m, origin, "material");
-      }
-      l.bearing =
-          io::read_bearing(reader, io::Catalogue::builtin(), material ? &*material : nullptr);
-    } catch (const std::exception& error) {
-      reason =
-          fmt::format("the bearing of the stored configuration cannot be read: {}", error.what());
-      continue;
-    }
-    const auto* speed = inner_speed != nullptr ? inner_speed : outer_speed;
-    const double hz = channel_mean(*speed, n) / kTwoPi;
-    if (!(std::abs(hz) > 0.0)) {
-      reason = "the bearing's rings do not turn";
-      continue;
-    }
-    const auto [lo, hi] = std::minmax_element(speed->begin(), speed->begin() + n);
-    l.speed_varies = (*hi - *lo) > 1e-3 * std::abs(hz * kTwoPi);
-    if (const auto* name = c->get_as<std::string>("name")) l.connector = **name;
-    l.shaft_hz = std::abs(hz);
-    l.frequencies = inner_speed != nullptr ? kinematics::defect_frequencies(l.bearing, hz)
-                                           : kinematics::defect_frequencies(l.bearing, 0.0, hz);
-    return l;
-  }
-  why_not = reason;
-  return std::nullopt;
 }
 
 // The recorded channels of rigid body B's DOF d are B.d, B.velocity.d, B.acceleration.d
@@ -608,10 +516,11 @@ json results_report_data(const std::string& path, const ReportDataOptions& optio
   json metadata = results_metadata(data, n, sample_rate);
   metadata.push_back({"analysed signal", signal_info.name + " [" + signal_info.unit + "]"});
   if (labelling) {
-    metadata.push_back({"fault-family labels",
-                        fmt::format("{} ({}) at {:.6g} Hz shaft speed{}", labelling->bearing.name,
-                                    labelling->connector, labelling->shaft_hz,
-                                    labelling->speed_varies ? " (mean of a varying speed)" : "")});
+    metadata.push_back(
+        {"fault-family labels",
+         fmt::format("{} ({}) at {:.6g} Hz shaft speed{}", labelling->bearing.name,
+                     labelling->connector, labelling->shaft_hz,
+                     labelling->speed_varies ? " (median of a varying speed)" : "")});
   } else {
     metadata.push_back({"fault-family labels", "none: " + labels_note});
   }

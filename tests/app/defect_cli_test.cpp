@@ -38,6 +38,12 @@ TEST(CliDefects, RailPitRunIsLabelledBpfo) {
   EXPECT_EQ(envelope["peaks"][0]["label"], "BPFO") << envelope["peaks"][0].dump();
   EXPECT_NEAR(envelope["peaks"][0]["frequency"].get<double>(), 80.54, 1.0);
 
+  // Without --bearing the file's own configuration and speed label it the same (the median of
+  // the speed channel: the 0.02 s run-up does not shift the lines).
+  r = test::run_cli("analyze '" + pitted + "' --envelope --signal housing.acceleration.x --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["peaks"][0]["label"], "BPFO") << r.out;
+
   const std::string spectrum = " --spectrum --window flattop --max-frequency 400 --peaks 20";
   r = test::run_cli("analyze '" + pitted + "'" + spectrum + labels);
   ASSERT_EQ(r.exit_code, 0) << r.err;
