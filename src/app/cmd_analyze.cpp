@@ -198,6 +198,8 @@ void run_orders(const Options& o, const io::SampledSignal& input) {
                      "a positive shaft speed and a record of >= 2 revolutions");
   }
   auto peaks = signal::find_peaks(orders.spectrum, {.max_peaks = o.peak_count});
+  double mean_shaft_hz = 0.0;
+  for (double f : speed_hz) mean_shaft_hz += f / static_cast<double>(speed_hz.size());
   nlohmann::json j = {{"file", o.file},
                       {"signal", o.signal_name},
                       {"unit", input.unit},
@@ -226,9 +228,13 @@ void run_orders(const Options& o, const io::SampledSignal& input) {
   if (o.json) {
     j["peaks"] = nlohmann::json::array();
     for (const auto& p : peaks) {
-      j["peaks"].push_back(
-          {{"order", p.frequency}, {"amplitude", p.amplitude}, {"label", p.label}});
+      // `frequency`: the order at the mean shaft speed (exact for a constant speed).
+      j["peaks"].push_back({{"order", p.frequency},
+                            {"frequency", p.frequency * mean_shaft_hz},
+                            {"amplitude", p.amplitude},
+                            {"label", p.label}});
     }
+    j["mean_shaft_hz"] = mean_shaft_hz;
     print_json(j);
     return;
   }
@@ -269,11 +275,11 @@ void run(const Options& o) {
     throw InputError(command_line, "--speed-signal", o.speed_signal,
                      "a speed signal is used by the order analysis only", "--orders");
   }
-  const std::string analysis = o.psd           ? "psd"
-                               : o.envelope    ? "envelope"
-                               : o.stats       ? "stats"
-                               : o.spectrogram ? "spectrogram"
-                                               : "spectrum";
+  std::string analysis = o.psd           ? "psd"
+                         : o.envelope    ? "envelope"
+                         : o.stats       ? "stats"
+                         : o.spectrogram ? "spectrogram"
+                                         : "spectrum";
   if (!o.band.empty() && !o.envelope) {
     throw InputError(command_line, "--band", "\"" + o.band[0] + " " + o.band[1] + "\"",
                      "a band applies to the envelope only", "--envelope --band LO HI");
@@ -327,26 +333,29 @@ void run(const Options& o) {
       }
     }
     if (o.json) {
+      // The JSON of every analysis has its `peaks` (issue 6): here those of the amplitude
+      // spectrum, next to the statistics and the histogram.
       j["statistics"] = statistics_json(s);
       j["histogram"] = {{"edges", h.edges}, {"counts", h.counts}};
-      print_json(j);
+      analysis = "spectrum";
+    } else {
+      fmt::print("{} / {}: {} samples at {:.6g} Hz\n", o.file, o.signal_name, s.count, fs);
+      const auto row = [&](const char* label, double value, const std::string& u) {
+        fmt::print("{:<22} {:>14.6g} {}\n", label, value, u);
+      };
+      row("mean", s.mean, unit);
+      row("rms", s.rms, unit);
+      row("standard deviation", s.standard_deviation, unit);
+      row("peak", s.peak, unit);
+      row("peak-to-peak", s.peak_to_peak, unit);
+      row("crest factor", s.crest_factor, "");
+      row("skewness", s.skewness, "");
+      row("kurtosis", s.kurtosis, "(3 for Gaussian)");
+      row("beyond 3 sigma", 100.0 * s.share_beyond_3_sigma, "% (0.27 % for Gaussian)");
       return;
     }
-    fmt::print("{} / {}: {} samples at {:.6g} Hz\n", o.file, o.signal_name, s.count, fs);
-    const auto row = [&](const char* label, double value, const std::string& u) {
-      fmt::print("{:<22} {:>14.6g} {}\n", label, value, u);
-    };
-    row("mean", s.mean, unit);
-    row("rms", s.rms, unit);
-    row("standard deviation", s.standard_deviation, unit);
-    row("peak", s.peak, unit);
-    row("peak-to-peak", s.peak_to_peak, unit);
-    row("crest factor", s.crest_factor, "");
-    row("skewness", s.skewness, "");
-    row("kurtosis", s.kurtosis, "(3 for Gaussian)");
-    row("beyond 3 sigma", 100.0 * s.share_beyond_3_sigma, "% (0.27 % for Gaussian)");
-    return;
   }
+  const bool stats_json = j.contains("statistics");
 
   // Spectrum of the chosen kind.
   check_segment_length(o, input.values.size());
@@ -482,7 +491,7 @@ void run(const Options& o) {
                               {"bsf", f.bsf},        {"element_defect", f.element_defect}};
   }
   if (bearing || !named.empty()) signal::label_peaks(peaks, family_lines, named, o.tolerance);
-  if (!o.output.empty() && analysis != "spectrogram") {
+  if (!o.output.empty() && analysis != "spectrogram" && !stats_json) {
     write_spectrum_csv(o.output, spectrum, value_column);
   }
 

@@ -101,7 +101,12 @@ TEST_F(AnalyzeCli, StatisticsAgainstClosedForms) {
               1.5 * (a2 * a2 + b2 * b2 + 4 * a2 * b2) / ((a2 + b2) * (a2 + b2)), 0.002 * 1.6875);
   EXPECT_EQ(s["count"], 2000);
   EXPECT_EQ(j["histogram"]["counts"].size(), 50u);
-  EXPECT_FALSE(j.contains("peaks"));
+  // Like every analysis, the JSON lists peaks (of the flat-top amplitude spectrum).
+  ASSERT_EQ(j["analysis"], "stats");
+  ASSERT_GE(j["peaks"].size(), 2u);
+  EXPECT_NEAR(j["peaks"][0]["frequency"].get<double>(), 50.5, 1.0);
+  EXPECT_NEAR(j["peaks"][0]["amplitude"].get<double>(), 1.2, 0.005 * 1.2);
+  EXPECT_NEAR(j["peaks"][1]["frequency"].get<double>(), 310.25, 1.0);
 }
 
 TEST_F(AnalyzeCli, ErrorsNameTheOptionAndWhatIsValid) {
@@ -200,7 +205,7 @@ TEST_F(AnalyzeCli, SpectrogramRidgeOnStrongestLine) {
 namespace raceway::test {
 namespace {
 
-// Run-up CSV (600 → 1800 rpm in 2 s, speed column in rpm): --orders with --speed-signal puts the
+// Run-up CSV (600 → 3000 rpm in 2 s, speed column in rpm): --orders with --speed-signal puts the
 // shaft-locked order-6 line (0.7 g) at order 6 within one order bin, amplitude within 0.5 %.
 TEST(AnalyzeCliOrders, RunUpWithSpeedSignal) {
   const fs::path path =
@@ -229,6 +234,10 @@ TEST(AnalyzeCliOrders, RunUpWithSpeedSignal) {
   ASSERT_FALSE(j["peaks"].empty());
   EXPECT_NEAR(j["peaks"][0]["order"].get<double>(), 6.0, j["resolution"].get<double>());
   EXPECT_NEAR(j["peaks"][0]["amplitude"].get<double>(), 0.7, 0.005 * 0.7);
+  // `frequency` = order × the mean shaft speed (10 + 20 t Hz over 2 s: 30 Hz).
+  EXPECT_NEAR(j["mean_shaft_hz"].get<double>(), 30.0, 0.01);
+  EXPECT_DOUBLE_EQ(j["peaks"][0]["frequency"].get<double>(),
+                   j["peaks"][0]["order"].get<double>() * j["mean_shaft_hz"].get<double>());
 }
 
 }  // namespace
