@@ -47,7 +47,9 @@ file(GLOB_RECURSE RACEWAY_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/model/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/solver/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/signal/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/signal/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/run/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sweep/*.cpp)
 add_library(raceway STATIC ${RACEWAY_LIBRARY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/catalogue_text.cpp)
 target_include_directories(raceway PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(raceway PRIVATE ${RACEWAY_WARNINGS})
@@ -56,6 +58,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/hdf5.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/sundials.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/fftw3.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/matio.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/mpi.cmake)
 
 file(GLOB RACEWAY_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/app/*.cpp)
 add_executable(raceway_cli ${RACEWAY_APP_SOURCES})
@@ -68,7 +71,8 @@ install(TARGETS raceway_cli RUNTIME DESTINATION bin)
 # <prefix>/share/raceway when installed (report_builder.cpp looks there first).
 target_compile_definitions(raceway_cli PRIVATE
   RACEWAY_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/python/raceway_report.py")
-install(FILES python/raceway_report.py DESTINATION share/raceway)
+install(FILES python/raceway_report.py python/raceway_dataset.py python/raceway_sweep_plot.py
+        DESTINATION share/raceway)
 
 if(RACEWAY_BUILD_TESTS)
   enable_testing()

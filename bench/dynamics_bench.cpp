@@ -30,14 +30,19 @@ io::Case thesis_case(int balls, const char* file = "thesis_5dof.toml") {
   return c;
 }
 
+// State [q, q̇] at the case's static equilibrium, at rest.
+std::vector<double> equilibrium_state(const io::Case& c, model::SystemData& data) {
+  const auto eq = model::static_equilibrium(c.system, data);
+  std::vector<double> y(2 * static_cast<size_t>(c.system.dof_count), 0.0);
+  std::copy(eq.displacement.begin(), eq.displacement.end(), y.begin());
+  return y;
+}
+
 void BM_ThesisRhs(benchmark::State& state) {
   const int balls = static_cast<int>(state.range(0));
   io::Case c = thesis_case(balls);
   model::SystemData data = model::make_data(c.system);
-  const auto eq = model::static_equilibrium(c.system, data);
-  const int n = c.system.dof_count;
-  std::vector<double> y(2 * n, 0.0), ydot(2 * n);
-  std::copy(eq.displacement.begin(), eq.displacement.end(), y.begin());
+  std::vector<double> y = equilibrium_state(c, data), ydot(y.size());
   double t = 0.0;
   for (auto _ : state) {
     model::rhs(c.system, data, t, y.data(), ydot.data());
@@ -59,10 +64,7 @@ BENCHMARK(BM_ThesisRhs)->Arg(8)->Arg(16);
 void BM_ThesisDefectsRhs(benchmark::State& state) {
   io::Case c = thesis_case(8, "thesis_5dof_defects.toml");
   model::SystemData data = model::make_data(c.system);
-  const auto eq = model::static_equilibrium(c.system, data);
-  const int n = c.system.dof_count;
-  std::vector<double> y(2 * n, 0.0), ydot(2 * n);
-  std::copy(eq.displacement.begin(), eq.displacement.end(), y.begin());
+  std::vector<double> y = equilibrium_state(c, data), ydot(y.size());
   double t = 0.0;
   for (auto _ : state) {
     model::rhs(c.system, data, t, y.data(), ydot.data());
@@ -77,10 +79,7 @@ void BM_ThesisSimulatedSecondsPerWallSecond(benchmark::State& state) {
   const int balls = static_cast<int>(state.range(0));
   io::Case c = thesis_case(balls);
   model::SystemData data = model::make_data(c.system);
-  const auto eq = model::static_equilibrium(c.system, data);
-  const int n = c.system.dof_count;
-  std::vector<double> y0(2 * n, 0.0);
-  std::copy(eq.displacement.begin(), eq.displacement.end(), y0.begin());
+  const std::vector<double> y0 = equilibrium_state(c, data);
   const double simulated = 0.05;
   long rhs = 0;
   for (auto _ : state) {

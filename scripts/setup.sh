@@ -14,6 +14,7 @@ packages=(
   libsundials-dev       # time integration (ARKODE, CVODE)
   libfftw3-dev          # FFT (random base excitation from a PSD)
   libmatio-dev          # MATLAB .mat input for `raceway analyze` (measured data)
+  libopenmpi-dev openmpi-bin  # `mpirun -np N raceway sweep` (optional: built without it if absent)
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev      # benchmarks
   clang-format          # code style

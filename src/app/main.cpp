@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   raceway::app::add_modes_command(app);
   raceway::app::add_analyze_command(app);
   raceway::app::add_report_command(app);
+  raceway::app::add_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

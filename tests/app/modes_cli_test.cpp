@@ -99,9 +99,10 @@ TEST(ModesCli, RunStoresNaturalFrequenciesAndAnalyzeLabelsThem) {
       EXPECT_NEAR(p["frequency"].get<double>() / j["natural_frequencies"]["f_n1"].get<double>(),
                   1.0, 0.01);
     }
-    // The ball passage line (280 Hz) and its harmonics are not natural frequencies.
+    // The ball passage line (280 Hz) is no natural frequency: it is labelled from the run's
+    // own bearing (analyze reads it from the file without --bearing), fault families first.
     if (std::abs(p["frequency"].get<double>() - 280.0) < 5.0) {
-      EXPECT_EQ(label, "");
+      EXPECT_EQ(label, "BPFO");
     }
   }
   EXPECT_EQ(labelled, 1) << a.out;

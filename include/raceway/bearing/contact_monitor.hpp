@@ -1,0 +1,188 @@
+// Bearing contact results over time, per sample of a run: peak Hertz pressure at each race over
+// all elements and the load zone (docs/results.md, "bearing channels"). Used by the recorder of
+// `raceway run` (run/run_case.hpp) and by sweep outputs (max_pressure).
+//
+// Bearing results over time (docs/results.md, "bearing channels"): the peak Hertz pressure at
+// the inner and outer race contacts over all elements, and the load zone. Coefficients are
+// precomputed per bearing so that a sample costs one table evaluation and one cbrt per loaded
+// ball, one sqrt per race for rollers, and a 120-point scan for the load zone.
+//
+// Balls: p_max = 3Q/(2πab) with a = a* X^{1/3}, b = b* X^{1/3}, X = 3Qη/(2Σρ) (contact/
+// hertz_point.hpp), i.e. p_max = C(α) Q^{1/3}, C = 3/(2π a* b*) (2Σρ/(3η))^{2/3}, at each
+// element's own contact angle α_j (as `raceway static`, bearing/element_results.hpp). C depends
+// on α through γ = D cos α/d_m only; it is tabulated as a Chebyshev series in c = cos α on
+// [0, 1] interpolating 16 exact contact::ball_race_contacts solutions at the Chebyshev nodes (the
+// coefficients of this analytic function fall below 1e-13 relative by the 12th term, then reach
+// the ellipticity solver's own noise).
+// Rollers: p_max = √(q/(π R η)) per slice, q = slice load / slice width (Hertz line contact,
+// DESIGN.md §2, E* = 1/η), of the most loaded slice.
+// Load zone: the total angular measure of the azimuths ψ at which an element placed there would
+// be loaded by the current ring displacement (no surface deviations) — for one contiguous zone
+// the classical 2ψ_l (Harris & Kotzalas ch. 7; Stribeck's ±90° = π for a radially loaded
+// bearing without clearance), 2π when all azimuths are loaded, 0 when none. Same definition as
+// bearing::load_zone_half_angle (`raceway static`'s load_zone_half_angle, times 2): a 120-point
+// scan (3°) with the edges refined by bisection to < 1e-12 rad; a zone narrower than 3° between
+// two scan points is found around the most deflected element (an arc narrower than 3° that
+// contains no element and is not the only one is missed; `raceway static` scans 0.1°).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "raceway/bearing/bearing_model.hpp"
+
+namespace raceway::bearing {
+
+class ContactMonitor {
+ public:
+  static constexpr double kPi = 3.14159265358979323846;
+  static constexpr int kTerms = 16;       ///< Chebyshev terms (coefficients fall to ~1e-13 by 12)
+  static constexpr int kScan = 120;       ///< load-zone scan points (3°)
+  static constexpr int kBisections = 38;  ///< edge to 2π/120/2^38 ≈ 2e-13 rad
+
+  /// Tabulates the pressure coefficients of `model` (kept by reference: it must outlive this).
+  explicit ContactMonitor(const BearingModel& model);
+
+  /// Peak pressure at the inner (0) and outer (1) race contacts over all elements [Pa].
+  std::array<double, 2> max_pressure(const BearingData& d) const {
+    std::array<double, 2> peak{0.0, 0.0};
+    if (model_->law == ElementLaw::ball) {
+      for (size_t j = 0; j < d.load.size(); ++j) {
+        const double q = d.load[j];
+        if (!(q > 0.0)) continue;
+        const double x = 2.0 * std::clamp(d.cos_contact_angle[j], 0.0, 1.0) - 1.0;
+        // Clenshaw, both races at once.
+        double b1[2] = {0.0, 0.0}, b2[2] = {0.0, 0.0};
+        for (int m = kTerms - 1; m >= 1; --m) {
+          for (int r = 0; r < 2; ++r) {
+            const double b0 = 2.0 * x * b1[r] - b2[r] + series_[r][m];
+            b2[r] = b1[r];
+            b1[r] = b0;
+          }
+        }
+        const double cube_root = std::cbrt(q);
+        for (int r = 0; r < 2; ++r) {
+          const double c = x * b1[r] - b2[r] + series_[r][0];
+          peak[r] = std::max(peak[r], c * cube_root);
+        }
+      }
+      return peak;
+    }
+    double q_max = 0.0;
+    for (double q : d.slice_load) q_max = std::max(q_max, q);
+    return {roller_[0] * std::sqrt(q_max), roller_[1] * std::sqrt(q_max)};
+  }
+
+  /// Load zone [rad] at the local ring displacement u (definition above). `seed` [rad] is the
+  /// azimuth of the most deflected element: a zone narrower than the scan step that lies between
+  /// two scan points is found around it.
+  double load_zone(const Vector5& u, double seed) const {
+    const Predicate test = predicate(u);
+    std::array<unsigned char, kScan> loaded;
+    int count = 0;
+    for (int m = 0; m < kScan; ++m) {  // branch-free, vectorised
+      loaded[m] = test(scan_cos_[m], scan_sin_[m]);
+      count += loaded[m];
+    }
+    if (count == kScan) return 2.0 * kPi;
+    const double step = 2.0 * kPi / kScan;
+    if (count == 0) {
+      if (!test(std::cos(seed), std::sin(seed))) return 0.0;
+      const double below = step * std::floor(seed / step);
+      return edge(test, seed, below + step, true) - edge(test, below, seed, false);
+    }
+    // Runs of L loaded scan points hold L − 1 whole steps; each edge adds its part of a step.
+    double measure = 0.0;
+    int falls = 0;
+    for (int m = 0; m < kScan; ++m) {
+      const bool here = loaded[m] != 0;
+      if (here == (loaded[(m + 1) % kScan] != 0)) continue;
+      const double at = scan_edge(test, m, here);
+      measure += here ? at : step - at;
+      falls += here;
+    }
+    return measure + step * (count - falls);
+  }
+
+ private:
+  static double coefficient(const contact::PointContact& c);
+
+  struct Predicate;
+
+  // Offset from ψ_m of the edge in scan interval [ψ_m, ψ_m + step] (state `here` at ψ_m), by
+  // bisection: the lower end moves by halving steps h_i = step/2^i, its cos/sin by rotation with
+  // the tabulated cos/sin h_i (no libm call).
+  double scan_edge(const Predicate& test, int m, bool here) const {
+    const double step = 2.0 * kPi / kScan;
+    double a = 0.0;
+    double ca = scan_cos_[m], sa = scan_sin_[m];
+    for (int i = 1; i < kBisections; ++i) {
+      const double cm = ca * half_cos_[i] - sa * half_sin_[i];
+      const double sm = sa * half_cos_[i] + ca * half_sin_[i];
+      if (test(cm, sm) == here) {
+        a += step / static_cast<double>(1ull << i);
+        ca = cm;
+        sa = sm;
+      }
+    }
+    return a + 0.5 * step / static_cast<double>(1ull << (kBisections - 1));
+  }
+
+  // Edge between a (state `at_a`) and b > a, by plain bisection (the rare narrow-zone path).
+  static double edge(const Predicate& test, double a, double b, bool at_a) {
+    for (int i = 0; i < 60 && b - a > 1e-13; ++i) {
+      const double mid = 0.5 * (a + b);
+      (test(std::cos(mid), std::sin(mid)) == at_a ? a : b) = mid;
+    }
+    return 0.5 * (a + b);
+  }
+
+  // Would an element at azimuth ψ (cos ψ, sin ψ) be loaded, δ(ψ) > 0 (bearing_model.hpp)?
+  // Balls: p² + q² > A² (and p > 0 in a one-sided groove); rollers: the end slice of a tilted
+  // roller, radial + |tilt|·(l − w)/2 > 0.
+  struct Predicate {
+    bool ball;
+    bool one_sided;
+    double p0, pc, ps, q0, qc, qs, a2;  // p = p0 + pc c + ps s, q = q0 + qc c + qs s (balls)
+    double r0, rc, rs, tc, ts, end;     // radial = r0 + rc c + rs s, tilt = tc c + ts s (rollers)
+    bool operator()(double c, double s) const {
+      if (ball) {
+        const double p = p0 + pc * c + ps * s;
+        const double q = q0 + qc * c + qs * s;
+        return (p * p + q * q > a2) & (!one_sided | (p > 0.0));
+      }
+      return r0 + rc * c + rs * s + std::abs(tc * c + ts * s) * end > 0.0;
+    }
+  };
+  Predicate predicate(const Vector5& u) const {
+    const BearingModel& m = *model_;
+    const double r = m.inner_groove_centre_radius;
+    const double a = m.groove_centre_distance;
+    return {m.law == ElementLaw::ball,
+            m.one_sided_groove,
+            m.groove_centre_axial + u[2],
+            -r * u[4],
+            r * u[3],
+            m.groove_centre_radial,
+            u[0],
+            u[1],
+            a * a,
+            -m.radial_clearance,
+            u[0],
+            u[1],
+            u[4],
+            -u[3],
+            0.5 * (m.geometry.element_length - m.slice_width)};
+  }
+
+  const BearingModel* model_;
+  std::array<std::array<double, kTerms>, 2> series_{};
+  std::array<double, 2> roller_{};
+  std::array<double, kScan> scan_cos_{};
+  std::array<double, kScan> scan_sin_{};
+  std::array<double, kBisections> half_cos_{};
+  std::array<double, kBisections> half_sin_{};
+};
+
+}  // namespace raceway::bearing

@@ -1,0 +1,101 @@
+// Running one dynamics case (DESIGN.md §1, the layer between io/signal and app): the initial
+// state, the recorded channels and their values at each output time, and the run-level
+// attributes (natural frequencies, wave-passage frequencies). `raceway run` hands every row to a
+// io::ResultsWriter; a sweep keeps the columns its outputs need in memory. Both see the same
+// rows, so a sweep case and `raceway run` of its case text record the same numbers.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "raceway/bearing/contact_monitor.hpp"
+#include "raceway/io/case_config.hpp"
+#include "raceway/io/results_file.hpp"
+#include "raceway/model/system.hpp"
+#include "raceway/solver/integrator.hpp"
+
+namespace raceway::run {
+
+/// What each recorded column is computed from; fill_row() fills one row. Channels and their
+/// order are documented in docs/results.md.
+struct Recorder {
+  std::vector<io::Channel> channels;
+  std::vector<double> row;                                ///< the current row, dim channels
+  std::vector<double> ydot;                               ///< scratch for the accelerations
+  std::vector<bearing::ContactMonitor> bearing_monitors;  ///< one per bearing connector
+
+  void add(std::string name, std::string unit, std::string description);
+};
+
+/// The channels of a system (the system must outlive the recorder: the monitors point into it).
+Recorder make_recorder(const model::System& system);
+
+/// Fill recorder.row for state y (2n) at time t (evaluates the right-hand side once).
+void fill_row(const model::System& system, model::SystemData& data, Recorder& recorder, double t,
+              const std::vector<double>& y);
+
+/// A root attribute of a results file: text or a number.
+struct Attribute {
+  std::string key;
+  bool is_text = false;
+  std::string text;
+  double number = 0.0;
+};
+
+/// Undamped natural frequencies at the static equilibrium (docs/results.md):
+/// natural_frequency_count, natural_frequency_status, natural_frequency_<k> [Hz] ascending,
+/// natural_frequency_<k>_dof. `equilibrium` is the run's own when it started from equilibrium;
+/// otherwise (empty) it is solved here. No equilibrium is not an error: count 0 and the reason.
+std::vector<Attribute> natural_frequency_attributes(const model::System& system,
+                                                    model::SystemData& data,
+                                                    std::vector<double> equilibrium);
+
+/// wave_passage.<bearing>.<surface>.<order> [Hz] of every waviness defect at the ring speeds at
+/// `time` (the end of the run), for the labels of `raceway analyze`.
+std::vector<Attribute> wave_passage_attributes(const model::System& system, double time);
+
+/// Store attributes on a results writer, in order.
+void store(io::ResultsWriter& writer, const std::vector<Attribute>& attributes);
+
+/// Receives each recorded row: time [s] and one value per channel. Return false to stop the run.
+using RowSink = std::function<bool(double time, std::span<const double> row)>;
+
+/// One run of a case: construction solves the initial state (static equilibrium unless
+/// [simulation] initial_state = "rest", plus the case's initial offsets and velocities) and
+/// builds the recorder; integrate() runs it. The case must outlive the run.
+class CaseRun {
+ public:
+  /// Throws raceway::ComputeError when the equilibrium start has no solution.
+  explicit CaseRun(const io::Case& c);
+
+  const std::vector<io::Channel>& channels() const { return recorder_.channels; }
+  /// Newton iterations of the equilibrium start (0 when starting at rest).
+  int equilibrium_iterations() const { return equilibrium_iterations_; }
+  /// The equilibrium displacement (n), empty when starting at rest.
+  const std::vector<double>& equilibrium() const { return equilibrium_; }
+  /// Scratch of the system (for natural_frequency_attributes before the run).
+  model::SystemData& data() { return data_; }
+
+  /// Integrate over [0, duration] at the case's output rate, calling sink with every row
+  /// (t = 0 included). Never throws for a diverging run: the Outcome says what happened.
+  solver::Outcome integrate(const RowSink& sink);
+
+ private:
+  const io::Case* case_;
+  model::SystemData data_;
+  std::vector<double> initial_;
+  int equilibrium_iterations_ = 0;
+  std::vector<double> equilibrium_;
+  Recorder recorder_;
+};
+
+/// io::RunMetadata of `raceway run` for a case read from `path` (program version, case text,
+/// integrator, excitation, resolved config, output rate, duration, tolerances, equilibrium
+/// iterations).
+io::RunMetadata run_metadata(const io::Case& c, const std::string& path,
+                             int equilibrium_iterations);
+
+}  // namespace raceway::run

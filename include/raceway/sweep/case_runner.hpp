@@ -1,0 +1,35 @@
+// One case of a sweep: build its case text, run it, reduce the recorded signals to the sweep's
+// outputs. A deterministic pure function of (plan, index) — the same bits on any thread, any
+// rank, any run — so that serial, threaded and MPI sweeps and a resumed sweep agree exactly.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "raceway/sweep/sweep_spec.hpp"
+
+namespace raceway::sweep {
+
+struct CaseResult {
+  std::size_t index = 0;
+  bool ok = false;
+  std::string message;                       ///< "" when ok; the error or divergence otherwise
+  std::vector<double> outputs;               ///< one per plan.outputs, NaN when failed
+  std::vector<std::vector<double>> signals;  ///< one per plan.record, record_samples each
+  double wall_seconds = 0.0;
+};
+
+/// Run case `index` of the plan. Never throws for a bad or diverging case: an InputError or
+/// ComputeError of the case, or a solver Outcome that did not complete, makes ok = false with the
+/// message (outputs NaN; recorded signals keep what was recorded, NaN after it).
+CaseResult run_case(const SweepPlan& plan, std::size_t index);
+
+/// One line (no '\n'), lossless: doubles in shortest round-trip form, the message escaped, a
+/// checksum at the end so that a torn or corrupted line is recognised.
+std::string encode(const CaseResult& result);
+
+/// Inverse of encode. std::invalid_argument for a line that is not a complete encoded result.
+CaseResult decode(const std::string& line);
+
+}  // namespace raceway::sweep

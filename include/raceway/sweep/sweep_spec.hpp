@@ -1,0 +1,124 @@
+// A parameter sweep file (`raceway sweep SWEEP.toml`, docs/sweep.md): a base case, the keys to
+// vary and how, the scalar outputs to keep per case, and optionally full signals.
+//
+// read_sweep() reads and validates everything before any simulation (DESIGN.md §3): the sweep
+// file with io::TableReader (file, line, key, value and what is valid in every error), the axes
+// expanded into one parameter table, every case text built and read with io::read_case_text, the
+// output signals and bearings checked against the recorded channels of the first case. A case
+// is the base case TOML with the axis values written over the named nodes; its text is exactly
+// what case_text(i) returns, so any case can be rerun alone with `raceway run`.
+#pragma once
+
+#include <toml++/toml.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace raceway::sweep {
+
+/// One segment of a dotted key: a table key and, for "body[0]", the array index.
+struct KeySegment {
+  std::string key;
+  long long index = -1;  ///< -1 = no index
+};
+
+/// One varied key, expanded: the values of this axis (before combination).
+struct Axis {
+  std::string key;                  ///< "body[0].speed.speed"
+  std::vector<KeySegment> path;     ///< key parsed
+  toml::array values;               ///< the TOML values written over the node
+  std::string label;                ///< name of the label column, "" = none
+  std::vector<std::string> labels;  ///< one per value when label is set
+  int group = 0;                    ///< axes of one group vary together (zip, LHS)
+};
+
+/// The value of every axis per case, in the form stored in /parameters.
+struct ParameterColumn {
+  std::string key;
+  bool numeric = false;            ///< float64 dataset (else TOML text of each value)
+  std::string unit;                ///< unit of the numbers ("" for plain numbers)
+  std::vector<double> numbers;     ///< [cases] when numeric
+  std::vector<std::string> texts;  ///< [cases] TOML text of the value (always filled)
+};
+
+struct LabelColumn {
+  std::string name;
+  std::vector<std::string> values;  ///< [cases]
+};
+
+enum class OutputType { rms, peak_to_peak, max, amplitude, max_element_load, max_pressure };
+
+/// Spelling in the sweep file: "rms", "peak_to_peak", ...
+const char* output_type_name(OutputType type);
+
+enum class Family { none, f_shaft, ftf, bpfo, bpfi, bsf, element_defect };
+
+struct OutputSpec {
+  std::string name;  ///< dataset name under /outputs
+  OutputType type = OutputType::rms;
+  std::string signal;  ///< recorded channel (rms, peak_to_peak, max, amplitude)
+  double skip = 0.0;   ///< leading transient not used [s]
+  // amplitude only
+  Family family = Family::none;  ///< frequency = multiple × family line...
+  double multiple = 1.0;
+  double frequency = 0.0;      ///< ... or this fixed frequency [Hz] (family none)
+  std::string frequency_text;  ///< as written ("2*bpfo", "280 Hz")
+  bool envelope = false;       ///< spectrum = "envelope" (automatic band) else amplitude
+  std::string bearing;         ///< bearing connector (families, element load, pressure)
+  std::string unit;            ///< of the output value
+  std::string description;
+};
+
+struct RecordedSignal {
+  std::string name;
+  std::string unit;
+};
+
+struct SweepPlan {
+  std::string path;         ///< the sweep file as given
+  std::string text;         ///< its text
+  std::string base_path;    ///< the base case file (resolved against the sweep file)
+  std::string base_text;    ///< its text
+  std::string combination;  ///< "grid" or "zip"
+  std::uint64_t seed = 0;
+  std::uint64_t hash = 0;  ///< FNV-1a of text + base_text (identifies a journal)
+  std::size_t case_count = 0;
+  std::vector<Axis> axes;
+  std::vector<std::vector<std::size_t>> value_index;  ///< [case][axis] index into axis values
+  std::vector<ParameterColumn> parameters;            ///< one per axis
+  std::vector<LabelColumn> labels;
+  std::vector<OutputSpec> outputs;
+  std::vector<RecordedSignal> record;  ///< [sweep.record] signals
+  double record_sample_rate = 0.0;     ///< [Hz], of every case (checked)
+  std::size_t record_samples = 0;      ///< samples per recorded signal (checked equal)
+  /// [sweep.noise]: what a sensor adds to the recorded signals (dataset mode; outputs are taken
+  /// from the clean signals). Band-limit first, then white noise at snr_db.
+  struct Noise {
+    bool enabled = false;
+    double snr_db = 0.0;      ///< signal-to-noise ratio [dB] of the added white noise
+    double band_limit = 0.0;  ///< sensor cut-off [Hz]; 0 = none
+    std::uint64_t seed = 0;   ///< with the case index and signal, seeds each record's noise
+  } noise;
+  std::shared_ptr<const toml::table> base;  ///< parsed base case
+  std::vector<std::string> case_texts;  ///< case_text(i) of every case, built once by read_sweep
+
+  /// The case TOML of case i (0 ≤ i < case_count): base with the axis values applied.
+  std::string case_text(std::size_t index) const;
+  /// "case 3 (body[0].speed.speed = \"2000 rpm\", fault = \"inner\")": for messages.
+  std::string case_description(std::size_t index) const;
+};
+
+/// Read, expand and validate a sweep file. Throws raceway::InputError naming the file, line, key,
+/// value and what is valid; a case whose text is not a valid case names its index and values.
+SweepPlan read_sweep(const std::string& path);
+
+/// Same from text in memory; `path` names it and relative base paths resolve against it.
+SweepPlan read_sweep_text(const std::string& text, const std::string& path);
+
+/// 64-bit FNV-1a of a byte string.
+std::uint64_t fnv1a(std::string_view bytes, std::uint64_t seed = 0xcbf29ce484222325ull);
+
+}  // namespace raceway::sweep

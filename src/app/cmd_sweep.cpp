@@ -1,0 +1,98 @@
+// `raceway sweep SWEEP.toml -o dataset.h5 [--jobs N] [--restart] [--quiet] [--json]`: run every
+// case of a parameter sweep (docs/sweep.md) on all local cores, into one resumable HDF5 dataset.
+#include <fmt/core.h>
+
+#include <cstdlib>
+#include <string>
+#include <thread>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "raceway/core/error.hpp"
+#include "raceway/sweep/executor.hpp"
+#include "raceway/sweep/sweep_spec.hpp"
+
+namespace raceway::app {
+namespace {
+
+sweep::SweepSummary run_sweep(const sweep::SweepPlan& plan, const std::string& output,
+                              const sweep::SweepOptions& options) {
+  // ---- MPI executor hook ----------------------------------------------------------------
+  // A build with RACEWAY_WITH_MPI (cmake/mpi.cmake) adds src/sweep/mpi_executor.cpp and decides
+  // here whether this process runs under mpirun (then run_mpi: rank 0 owns the dataset, work is
+  // handed out case by case) or alone (run_local). Both write the same layout.
+#ifdef RACEWAY_WITH_MPI
+  // mpirun (OpenMPI) sets OMPI_COMM_WORLD_SIZE/RANK in every process it starts. One rank, or
+  // no mpirun, is the local executor; on worker ranks rank 0 prints the summary, so they exit.
+  const char* world_size = std::getenv("OMPI_COMM_WORLD_SIZE");
+  if (world_size != nullptr && std::atoi(world_size) > 1) {
+    const sweep::SweepSummary summary = sweep::run_mpi(plan, output, options);
+    const char* world_rank = std::getenv("OMPI_COMM_WORLD_RANK");
+    if (world_rank != nullptr && std::atoi(world_rank) != 0) std::exit(0);
+    return summary;
+  }
+#endif
+  return sweep::run_local(plan, output, options);
+  // ----------------------------------------------------------------------------------------
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app) {
+  struct Options {
+    std::string sweep_file;
+    std::string output;
+    int jobs = 0;
+    bool restart = false;
+    bool quiet = false;
+    bool json = false;
+  };
+  static Options o;
+  auto* cmd = app.add_subcommand(
+      "sweep",
+      "Run a parameter sweep (docs/sweep.md) on all cores into one HDF5 dataset; a rerun of the "
+      "same command resumes an interrupted sweep");
+  cmd->add_option("SWEEP", o.sweep_file, "Sweep file (TOML), see docs/sweep.md")->required();
+  cmd->add_option("-o,--output", o.output, "Dataset file (HDF5); OUTPUT.journal while it runs")
+      ->required();
+  cmd->add_option("--jobs", o.jobs, "Worker threads (default: all cores)");
+  cmd->add_flag("--restart", o.restart,
+                "Discard an existing journal (e.g. from a changed sweep file) and start over");
+  cmd->add_flag("--quiet", o.quiet, "No progress on stderr");
+  cmd->add_flag("--json", o.json, "Summary as JSON on stdout");
+  cmd->callback([] {
+    if (o.jobs < 0) {
+      throw InputError({"<command line>", 0}, "--jobs", std::to_string(o.jobs),
+                       "negative number of workers", "an integer >= 1 (0 = all cores)");
+    }
+    const sweep::SweepPlan plan = sweep::read_sweep(o.sweep_file);
+    sweep::SweepOptions options;
+    options.jobs =
+        o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    options.restart = o.restart;
+    options.quiet = o.quiet;
+    options.json = o.json;
+    const sweep::SweepSummary s = run_sweep(plan, o.output, options);
+    const double rate = s.wall_seconds > 0.0 ? double(s.cases_run) / s.wall_seconds : 0.0;
+    if (o.json) {
+      print_json({{"output", o.output},
+                  {"case_count", s.case_count},
+                  {"cases_done", s.cases_done},
+                  {"cases_failed", s.cases_failed},
+                  {"cases_resumed", s.cases_resumed},
+                  {"cases_run", s.cases_run},
+                  {"complete", s.cases_done == s.case_count},
+                  {"jobs", options.jobs},
+                  {"wall_time", s.wall_seconds},
+                  {"cases_per_second", rate}});
+    } else {
+      fmt::print(
+          "{}: {} cases ({} run now, {} resumed), {} failed, {:.2f} s wall ({:.3g} cases/s, "
+          "{} jobs) -> {}\n",
+          o.sweep_file, s.case_count, s.cases_run, s.cases_resumed, s.cases_failed, s.wall_seconds,
+          rate, options.jobs, o.output);
+    }
+  });
+}
+
+}  // namespace raceway::app

@@ -1,0 +1,266 @@
+#include "raceway/run/run_case.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <exception>
+
+#include "raceway/model/equilibrium.hpp"
+#include "raceway/model/modes.hpp"
+#include "raceway/surface/surface_model.hpp"
+
+namespace raceway::run {
+namespace {
+
+using model::kDofNames;
+
+constexpr double kPi = 3.14159265358979323846;
+
+const char* displacement_unit(int k) {
+  return k < 3 ? "m" : "rad";
+}
+const char* velocity_unit(int k) {
+  return k < 3 ? "m/s" : "rad/s";
+}
+const char* acceleration_unit(int k) {
+  return k < 3 ? "m/s^2" : "rad/s^2";
+}
+
+}  // namespace
+
+void Recorder::add(std::string name, std::string unit, std::string description) {
+  channels.push_back({std::move(name), std::move(unit), std::move(description)});
+}
+
+Recorder make_recorder(const model::System& system) {
+  Recorder r;
+  const bool excited = system.excited;
+  for (const model::Body& body : system.bodies) {
+    if (body.kind == model::BodyKind::base && excited) {
+      const char* axis = kDofNames[system.excitation_axis];
+      r.add(body.name + ".displacement." + axis, "m", "prescribed base displacement");
+      r.add(body.name + ".velocity." + axis, "m/s", "prescribed base velocity");
+      r.add(body.name + ".acceleration." + axis, "m/s^2", "prescribed base acceleration");
+    }
+    if (body.kind != model::BodyKind::rigid) continue;
+    for (int k = 0; k < model::kDofCount; ++k) {
+      if (body.state_index[k] < 0) continue;
+      r.add(body.name + "." + kDofNames[k], displacement_unit(k), "absolute displacement");
+      r.add(body.name + ".velocity." + kDofNames[k], velocity_unit(k), "absolute velocity");
+      r.add(body.name + ".acceleration." + kDofNames[k], acceleration_unit(k),
+            "absolute acceleration");
+      if (excited && k == system.excitation_axis) {
+        r.add(body.name + ".relative." + kDofNames[k], "m", "displacement relative to the base");
+      }
+    }
+    if (body.speed_profile >= 0) {
+      r.add(body.name + ".speed", "rad/s", "prescribed spin speed");
+      r.add(body.name + ".angle", "rad", "spin angle");
+    }
+  }
+  for (const model::BearingConnector& c : system.bearings) {
+    const char* parts[] = {"force.x", "force.y", "force.z", "moment.x", "moment.y"};
+    for (int k = 0; k < model::kDofCount; ++k) {
+      r.add(c.name + "." + parts[k], k < 3 ? "N" : "N*m",
+            "load carried by the bearing (bearing frame), acting on the outer body");
+    }
+    r.add(c.name + ".cage_angle", "rad", "cage angle θ_c (element azimuths turn with it)");
+    r.add(c.name + ".max_element_load", "N", "largest element load");
+    r.add(c.name + ".loaded_elements", "1", "number of loaded elements");
+    r.add(c.name + ".max_pressure.inner", "Pa",
+          "peak Hertz contact pressure at the inner race over all elements");
+    r.add(c.name + ".max_pressure.outer", "Pa",
+          "peak Hertz contact pressure at the outer race over all elements");
+    r.add(c.name + ".load_zone", "rad",
+          "angular extent of the loaded azimuths (2 psi_l for one zone; pi = Stribeck's +-90 deg)");
+    r.bearing_monitors.emplace_back(c.model);
+    if (c.record_elements) {
+      for (int j = 0; j < c.model.element_count; ++j) {
+        r.add(fmt::format("{}.element_{}.load", c.name, j), "N", "element load Q_j");
+        r.add(fmt::format("{}.element_{}.contact_angle", c.name, j), "rad",
+              "element contact angle");
+      }
+    }
+  }
+  for (const model::Gap& g : system.gaps) r.add(g.name + ".force", "N", "gap contact force");
+  for (const model::SpringDamper& sp : system.springs) {
+    for (int k = 0; k < model::kDofCount; ++k) {
+      if (sp.stiffness[k] == 0.0 && sp.damping[k] == 0.0 && sp.preload_force[k] == 0.0) continue;
+      r.add(sp.name + ".force." + kDofNames[k], k < 3 ? "N" : "N*m",
+            "force of the spring on its second body");
+    }
+  }
+  r.row.resize(r.channels.size());
+  return r;
+}
+
+void fill_row(const model::System& system, model::SystemData& data, Recorder& r, double t,
+              const std::vector<double>& y) {
+  r.ydot.resize(y.size());
+  model::rhs(system, data, t, y.data(), r.ydot.data());
+  const int n = system.dof_count;
+  const bool excited = system.excited;
+  const model::BaseMotion base = system.excitation.at(t);
+  size_t c = 0;
+  for (const model::Body& body : system.bodies) {
+    if (body.kind == model::BodyKind::base && excited) {
+      r.row[c++] = base.displacement;
+      r.row[c++] = base.velocity;
+      r.row[c++] = base.acceleration;
+    }
+    if (body.kind != model::BodyKind::rigid) continue;
+    for (int k = 0; k < model::kDofCount; ++k) {
+      const int i = body.state_index[k];
+      if (i < 0) continue;
+      r.row[c++] = y[static_cast<size_t>(i)];
+      r.row[c++] = y[static_cast<size_t>(n + i)];
+      r.row[c++] = r.ydot[static_cast<size_t>(n + i)];
+      if (excited && k == system.excitation_axis)
+        r.row[c++] = y[static_cast<size_t>(i)] - base.displacement;
+    }
+    if (body.speed_profile >= 0) {
+      const model::SpeedState s = system.speed_profiles[body.speed_profile].at(t);
+      r.row[c++] = s.speed;
+      r.row[c++] = s.angle;
+    }
+  }
+  for (size_t b = 0; b < system.bearings.size(); ++b) {
+    const auto& d = data.bearings[b];
+    const int s = system.bearings[b].orientation;
+    const double f[5] = {d.force[0], d.force[1], s * d.force[2], s * d.force[3], s * d.force[4]};
+    for (double v : f) r.row[c++] = v;
+    r.row[c++] = model::cage_angle(system, b, t);
+    r.row[c++] = d.load.empty() ? 0.0 : *std::max_element(d.load.begin(), d.load.end());
+    r.row[c++] = d.loaded_elements;
+    const bearing::ContactMonitor& monitor = r.bearing_monitors[b];
+    const std::array<double, 2> pressure = monitor.max_pressure(d);
+    r.row[c++] = pressure[0];
+    r.row[c++] = pressure[1];
+    // Seed of the load-zone search: the azimuth of the most deflected element, in [0, 2π).
+    const auto deepest = std::max_element(d.deflection.begin(), d.deflection.end());
+    double seed = 0.0;
+    if (deepest != d.deflection.end()) {
+      const auto j = static_cast<size_t>(deepest - d.deflection.begin());
+      seed = std::fmod(system.bearings[b].model.azimuth[j] + model::cage_angle(system, b, t),
+                       2.0 * kPi);
+      if (seed < 0.0) seed += 2.0 * kPi;
+    }
+    r.row[c++] = monitor.load_zone(data.bearing_u[b], seed);
+    if (system.bearings[b].record_elements) {
+      for (size_t j = 0; j < d.load.size(); ++j) {
+        r.row[c++] = d.load[j];
+        r.row[c++] = d.contact_angle[j];
+      }
+    }
+  }
+  for (double f : data.gap_force) r.row[c++] = f;
+  for (size_t i = 0; i < system.springs.size(); ++i) {
+    const model::SpringDamper& sp = system.springs[i];
+    for (int k = 0; k < model::kDofCount; ++k) {
+      if (sp.stiffness[k] == 0.0 && sp.damping[k] == 0.0 && sp.preload_force[k] == 0.0) continue;
+      r.row[c++] = data.spring_force[i][k];
+    }
+  }
+}
+
+std::vector<Attribute> natural_frequency_attributes(const model::System& system,
+                                                    model::SystemData& data,
+                                                    std::vector<double> equilibrium) {
+  std::string status = "at the static equilibrium";
+  std::vector<model::Mode> modes;
+  try {
+    if (static_cast<int>(equilibrium.size()) != system.dof_count) {
+      equilibrium = model::static_equilibrium(system, data).displacement;
+    }
+    modes = model::modal_analysis(system, data, equilibrium, {.damped = false}).modes;
+  } catch (const std::exception& error) {  // ComputeError: no equilibrium; the run goes on
+    status = std::string("not computed: ") + error.what();
+  }
+  std::vector<Attribute> out;
+  out.push_back({"natural_frequency_count", false, {}, double(modes.size())});
+  out.push_back({"natural_frequency_status", true, status, 0.0});
+  for (size_t k = 0; k < modes.size(); ++k) {
+    out.push_back({fmt::format("natural_frequency_{}", k + 1), false, {}, modes[k].frequency});
+    out.push_back({fmt::format("natural_frequency_{}_dof", k + 1), true,
+                   model::dof_label(system, modes[k].dominant_dof), 0.0});
+  }
+  return out;
+}
+
+std::vector<Attribute> wave_passage_attributes(const model::System& system, double time) {
+  const auto ring_hz = [&](int body) {
+    const int profile = system.bodies[static_cast<size_t>(body)].speed_profile;
+    return profile < 0
+               ? 0.0
+               : system.speed_profiles[static_cast<size_t>(profile)].at(time).speed / (2.0 * kPi);
+  };
+  std::vector<Attribute> out;
+  for (const auto& c : system.bearings) {
+    for (const auto& w : surface::wave_passage_frequencies(
+             c.surface.defects, c.model.geometry, ring_hz(c.inner_body), ring_hz(c.outer_body))) {
+      out.push_back(
+          {fmt::format("wave_passage.{}.{}.{}", c.name, surface::surface_name(w.surface), w.order),
+           false,
+           {},
+           w.frequency});
+    }
+  }
+  return out;
+}
+
+void store(io::ResultsWriter& writer, const std::vector<Attribute>& attributes) {
+  for (const Attribute& a : attributes) {
+    if (a.is_text) {
+      writer.set_attribute(a.key, a.text);
+    } else {
+      writer.set_attribute(a.key, a.number);
+    }
+  }
+}
+
+CaseRun::CaseRun(const io::Case& c) : case_(&c), data_(model::make_data(c.system)) {
+  const int n = c.system.dof_count;
+  initial_.assign(static_cast<size_t>(2 * n), 0.0);
+  if (c.simulation.initial_state == io::InitialState::equilibrium) {
+    const auto eq = model::static_equilibrium(c.system, data_);
+    std::copy(eq.displacement.begin(), eq.displacement.end(), initial_.begin());
+    equilibrium_iterations_ = eq.iterations;
+    equilibrium_ = eq.displacement;
+  }
+  for (int i = 0; i < n; ++i) {
+    initial_[static_cast<size_t>(i)] += c.initial_offset[static_cast<size_t>(i)];
+    initial_[static_cast<size_t>(n + i)] = c.initial_velocity[static_cast<size_t>(i)];
+  }
+  recorder_ = make_recorder(c.system);
+}
+
+solver::Outcome CaseRun::integrate(const RowSink& sink) {
+  const io::Case& c = *case_;
+  auto observe = [&](double t, const std::vector<double>& state) {
+    fill_row(c.system, data_, recorder_, t, state);
+    return sink(t, recorder_.row);
+  };
+  return solver::integrate(c.system, data_, initial_, 0.0, c.simulation.duration,
+                           1.0 / c.simulation.sample_rate, c.simulation.solver, observe);
+}
+
+io::RunMetadata run_metadata(const io::Case& c, const std::string& path,
+                             int equilibrium_iterations) {
+  io::RunMetadata metadata;
+  metadata.program_version = "raceway 0.1.0";
+  metadata.config_path = path;
+  metadata.config_text = c.config_text;
+  metadata.text_attributes = {{"integrator", solver::method_name(c.simulation.solver.method)},
+                              {"excitation", c.system.excitation.description()},
+                              {"resolved_config", io::resolved_config(c)}};
+  metadata.numeric_attributes = {{"sample_rate", c.simulation.sample_rate},
+                                 {"duration", c.simulation.duration},
+                                 {"relative_tolerance", c.simulation.solver.relative_tolerance},
+                                 {"absolute_tolerance", c.simulation.solver.absolute_tolerance},
+                                 {"equilibrium_iterations", double(equilibrium_iterations)}};
+  return metadata;
+}
+
+}  // namespace raceway::run

@@ -1,0 +1,242 @@
+// Sweep files: expansion of axes (grid order, zip, linspace/logspace with units, random and
+// Latin-hypercube draws), overrides written into the case text, and input errors that name the
+// file and key before any case runs.
+#include "raceway/sweep/sweep_spec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include "raceway/core/error.hpp"
+#include "raceway/core/units.hpp"
+#include "raceway/io/case_config.hpp"
+#include "support/scratch_directory.hpp"
+
+namespace raceway::test {
+namespace {
+
+const std::string kBase = std::string(RACEWAY_SOURCE_DIR) + "/examples/thesis_2dof.toml";
+
+// A sweep file on the thesis 2-DOF case with `body` after the [sweep] header lines.
+sweep::SweepPlan plan_of(const std::string& body, const std::string& extra_sweep_keys = "") {
+  const std::string text = "[sweep]\nbase = \"" + kBase + "\"\n" + extra_sweep_keys + body +
+                           "\n[[sweep.output]]\ntype = \"rms\"\nsignal = \"shaft.x\"\n";
+  return sweep::read_sweep_text(text, "test_sweep.toml");
+}
+
+std::string error_of(const std::string& body, const std::string& extra = "") {
+  try {
+    plan_of(body, extra);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(SweepSpec, GridVariesTheLastAxisFastest) {
+  const auto plan = plan_of(R"(
+[[sweep.axis]]
+key = "connector[0].preload"
+values = ["10 N", "20 N"]
+labels = ["low", "high"]
+label = "preload_class"
+[[sweep.axis]]
+key = "body[0].speed.speed"
+values = ["1000 rpm", "2000 rpm", "3000 rpm"]
+)");
+  ASSERT_EQ(plan.case_count, 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(plan.value_index[i][0], i / 3) << i;
+    EXPECT_EQ(plan.value_index[i][1], i % 3) << i;
+  }
+  ASSERT_EQ(plan.parameters.size(), 2u);
+  EXPECT_TRUE(plan.parameters[1].numeric);
+  EXPECT_EQ(plan.parameters[1].unit, "rpm");
+  EXPECT_EQ(plan.parameters[1].numbers, (std::vector<double>{1000, 2000, 3000, 1000, 2000, 3000}));
+  EXPECT_EQ(plan.parameters[0].numbers, (std::vector<double>{10, 10, 10, 20, 20, 20}));
+  ASSERT_EQ(plan.labels.size(), 1u);
+  EXPECT_EQ(plan.labels[0].name, "preload_class");
+  EXPECT_EQ(plan.labels[0].values[4], "high");
+}
+
+TEST(SweepSpec, ZipPairsAxesAndRejectsUnequalLengths) {
+  const auto plan = plan_of(R"(
+[[sweep.axis]]
+key = "connector[0].preload"
+values = [10, 20, 30]
+[[sweep.axis]]
+key = "body[0].speed.speed"
+values = ["1000 rpm", "2000 rpm", "3000 rpm"]
+)",
+                            "combination = \"zip\"\n");
+  ASSERT_EQ(plan.case_count, 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(plan.value_index[i][0], i);
+    EXPECT_EQ(plan.value_index[i][1], i);
+  }
+  EXPECT_EQ(plan.parameters[0].unit, "");  // bare numbers are SI and have no unit text
+  const std::string e = error_of(R"(
+[[sweep.axis]]
+key = "connector[0].preload"
+values = [10, 20]
+[[sweep.axis]]
+key = "body[0].speed.speed"
+values = ["1000 rpm", "2000 rpm", "3000 rpm"]
+)",
+                                 "combination = \"zip\"\n");
+  EXPECT_NE(e.find("test_sweep.toml"), std::string::npos) << e;
+  EXPECT_NE(e.find("sweep.axis[1].key"), std::string::npos) << e;
+  EXPECT_NE(e.find("same number of values"), std::string::npos) << e;
+}
+
+TEST(SweepSpec, LinspaceAndLogspaceKeepTheUnitAndHitTheEndsExactly) {
+  const auto plan = plan_of(R"(
+[[sweep.axis]]
+key = "body[0].speed.speed"
+linspace = ["1000 rpm", "5000 rpm", 5]
+[[sweep.axis]]
+key = "connector[0].preload"
+logspace = [1, 100, 3]
+)");
+  ASSERT_EQ(plan.case_count, 15u);
+  const auto& speed = plan.parameters[0];
+  EXPECT_EQ(speed.unit, "rpm");
+  EXPECT_EQ(speed.texts[0], "'1000 rpm'");  // TOML literal string
+  EXPECT_EQ(speed.texts[3 * 3], "'4000 rpm'");
+  EXPECT_EQ(speed.numbers[14], 5000.0);
+  const auto& preload = plan.parameters[1];
+  EXPECT_EQ(preload.numbers[0], 1.0);
+  EXPECT_NEAR(preload.numbers[1], 10.0, 1e-14);  // 1·100^(1/2)
+  EXPECT_EQ(preload.numbers[2], 100.0);
+  // The value written into the case is the quantity text: the case reads 4000 rpm exactly.
+  const io::Case c = io::read_case_text(plan.case_text(9), plan.base_path);
+  EXPECT_EQ(c.system.speed_profiles[0].at(0.0).speed,
+            units::parse_quantity("4000 rpm", units::Dimension::angular_speed));
+}
+
+TEST(SweepSpec, LatinHypercubePutsOneSamplePerStratumAndIsReproducible) {
+  const std::string axes = R"(
+[[sweep.axis]]
+key = "connector[0].preload"
+latin_hypercube = ["5 N", "25 N", 10]
+[[sweep.axis]]
+key = "body[0].speed.speed"
+latin_hypercube = ["1000 rpm", "6000 rpm", 10]
+[[sweep.axis]]
+key = "body[0].damping"
+values = ["300 N*s/m", "400 N*s/m"]
+)";
+  const auto plan = plan_of(axes, "seed = 7\n");
+  // The LHS axes are drawn jointly (zipped), the list axis forms a grid with them.
+  ASSERT_EQ(plan.case_count, 20u);
+  const double lo[2] = {5, 1000}, hi[2] = {25, 6000};
+  for (int a = 0; a < 2; ++a) {
+    std::set<int> strata;
+    for (std::size_t i = 0; i < 20; i += 2) {  // damping varies fastest
+      const double u = (plan.parameters[a].numbers[i] - lo[a]) / (hi[a] - lo[a]);
+      ASSERT_GE(u, 0.0);
+      ASSERT_LT(u, 1.0);
+      strata.insert(static_cast<int>(std::floor(u * 10)));
+      EXPECT_EQ(plan.parameters[a].numbers[i], plan.parameters[a].numbers[i + 1]);
+    }
+    EXPECT_EQ(strata.size(), 10u) << "axis " << a << ": each of the 10 strata exactly once";
+  }
+  const auto again = plan_of(axes, "seed = 7\n");
+  EXPECT_EQ(again.parameters[0].numbers, plan.parameters[0].numbers);
+  EXPECT_EQ(again.parameters[1].numbers, plan.parameters[1].numbers);
+  const auto other = plan_of(axes, "seed = 8\n");
+  EXPECT_NE(other.parameters[0].numbers, plan.parameters[0].numbers);
+  // The two axes are paired by independent permutations, not stratum k with stratum k.
+  int same_stratum = 0;
+  for (std::size_t i = 0; i < 20; i += 2) {
+    same_stratum += std::floor((plan.parameters[0].numbers[i] - 5) / 2) ==
+                    std::floor((plan.parameters[1].numbers[i] - 1000) / 500);
+  }
+  EXPECT_LT(same_stratum, 10);
+}
+
+TEST(SweepSpec, RandomAxisIsUniformInItsRangeAndSeeded) {
+  const std::string axes = R"(
+[[sweep.axis]]
+key = "connector[0].preload"
+random = ["5 N", "25 N", 200]
+)";
+  const auto plan = plan_of(axes, "seed = 3\n");
+  ASSERT_EQ(plan.case_count, 200u);
+  double mean = 0.0;
+  for (double v : plan.parameters[0].numbers) {
+    ASSERT_GE(v, 5.0);
+    ASSERT_LT(v, 25.0);
+    mean += v / 200.0;
+  }
+  // Uniform on [5, 25): mean 15, standard error 20/√12/√200 = 0.41; 4 standard errors.
+  EXPECT_NEAR(mean, 15.0, 1.65);
+  EXPECT_EQ(plan_of(axes, "seed = 3\n").parameters[0].numbers, plan.parameters[0].numbers);
+}
+
+TEST(SweepSpec, ValuesMayReplaceAWholeNode) {
+  const auto plan = plan_of(R"(
+[[sweep.axis]]
+key = "load"
+values = [[{type = "gravity", direction = "x"}],
+          [{type = "gravity", direction = "x"}, {type = "force", body = "shaft", x = "20 N"}]]
+labels = ["gravity", "gravity+20N"]
+label = "loads"
+)");
+  ASSERT_EQ(plan.case_count, 2u);
+  EXPECT_FALSE(plan.parameters[0].numeric);
+  EXPECT_NE(plan.parameters[0].texts[1].find("20 N"), std::string::npos);
+  const io::Case one = io::read_case_text(plan.case_text(0), plan.base_path);
+  const io::Case two = io::read_case_text(plan.case_text(1), plan.base_path);
+  EXPECT_EQ(one.system.loads.size() + 1, two.system.loads.size());
+  EXPECT_NE(plan.case_text(1).find("20 N"), std::string::npos);
+  EXPECT_EQ(plan.case_text(0).find("20 N"), std::string::npos);
+}
+
+TEST(SweepSpec, BadSweepFilesNameTheFileAndKey) {
+  const std::string speed_axis =
+      "\n[[sweep.axis]]\nkey = \"body[0].speed.speed\"\nvalues = [\"1000 rpm\"]\n";
+  struct Case {
+    std::string body;
+    std::string key;
+    std::string problem;
+  };
+  const std::vector<Case> cases = {
+      {"\n[[sweep.axis]]\nkey = \"body[0].speed.speed\"\nvales = [\"1000 rpm\"]\n",
+       "sweep.axis[0].vales", "values"},
+      {"\n[[sweep.axis]]\nkey = \"body[3].speed.speed\"\nvalues = [\"1000 rpm\"]\n",
+       "body[0].speed.speed", "no error"},  // placeholder replaced below
+      {"\n[[sweep.axis]]\nkey = \"body[0].speed.speed\"\nvalues = [\"fast\"]\n",
+       "body[0].speed.speed", "case 0"},
+      {"\n[[sweep.axis]]\nkey = \"body[0].sped.speed\"\nvalues = [\"1000 rpm\"]\n",
+       "body[0].sped.speed", "no table body[0].sped"},
+      {"\n[[sweep.axis]]\nkey = \"body..x\"\nvalues = [1]\n", "sweep.axis[0].key",
+       "not a dotted key"},
+      {"\n[[sweep.axis]]\nkey = \"body[0].speed.speed\"\nlinspace = [\"1 rpm\", \"2 Hz\", 3]\n",
+       "sweep.axis[0].linspace", "different units"},
+      {speed_axis + "[[sweep.output]]\ntype = \"rms\"\nsignal = \"shaft.q\"\n",
+       "sweep.output[0].signal", "no such signal"},
+      {speed_axis + "[[sweep.output]]\ntype = \"amplitude\"\nsignal = \"shaft.x\"\n"
+                    "frequency = \"3*bfpo\"\nbearing = \"front\"\n",
+       "sweep.output[0].frequency", "fault family"},
+      {speed_axis + "[[sweep.output]]\ntype = \"max_pressure\"\nbearing = \"middle\"\n",
+       "sweep.output[0].bearing", "front, rear"},
+  };
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    if (k == 1) {
+      const std::string e = error_of(cases[k].body);
+      EXPECT_NE(e.find("body[3] is out of range"), std::string::npos) << e;
+      EXPECT_NE(e.find("1 entries"), std::string::npos) << e;
+      continue;
+    }
+    const std::string e = error_of(cases[k].body);
+    EXPECT_NE(e.find("test_sweep.toml"), std::string::npos) << k << ": " << e;
+    EXPECT_NE(e.find(cases[k].key), std::string::npos) << k << ": " << e;
+    EXPECT_NE(e.find(cases[k].problem), std::string::npos) << k << ": " << e;
+  }
+}
+
+}  // namespace
+}  // namespace raceway::test
