@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# Install what is missing, then build and run the whole test suite twice: an optimised build
-# and an AddressSanitizer + UndefinedBehaviorSanitizer build. Warnings are errors in both.
+# Install what is missing, then build and run the whole test suite under AddressSanitizer +
+# UndefinedBehaviorSanitizer (optimised at -O1, warnings are errors; the benchmarks are built
+# too, so they cannot rot). One build: two (optimised + sanitised) took 21 min on the 2-core CI
+# machine, the sanitised one alone finds everything the optimised run did and more.
+# An optimised build with tests: cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -17,9 +20,8 @@ run_suite() {  # name build-dir cmake-args...
   ctest --test-dir "$dir" --output-on-failure -j"$jobs"
 }
 
-mkdir -p build build-asan
-run_suite release build -DCMAKE_BUILD_TYPE=Release
+mkdir -p build-asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   run_suite sanitizers build-asan -DCMAKE_BUILD_TYPE=Debug -DRACEWAY_SANITIZE=ON \
-  -DRACEWAY_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS="-O1"
+  -DRACEWAY_BUILD_BENCHMARKS=ON -DCMAKE_CXX_FLAGS="-O1"
 echo "== all test suites passed"

@@ -2,12 +2,14 @@
 
 #include <fcntl.h>
 #include <fmt/core.h>
+#include <hdf5.h>
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -272,6 +274,64 @@ void check_report_preconditions(const std::string& directory, const ReportOption
   }
 }
 
+namespace {
+
+// A `raceway sweep` dataset (docs/sweep.md): an HDF5 file whose root has a `sweep_text`
+// attribute. Checked with the HDF5 C API so that a large dataset is not read for it.
+bool is_sweep_dataset(const std::string& path) {
+  if (H5Fis_hdf5(path.c_str()) <= 0) return false;
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) return false;
+  const bool sweep = H5Aexists(file, "sweep_text") > 0;
+  H5Fclose(file);
+  return sweep;
+}
+
+// The sweep plotting script, beside raceway_report.py (installed or in the source tree).
+std::string sweep_plot_script() {
+  return (fs::path(report_script()).parent_path() / "raceway_sweep_plot.py").string();
+}
+
+// Outputs of a sweep against each swept numeric parameter (python/raceway_sweep_plot.py), into
+// a private sibling directory that replaces `target` only when complete.
+ReportResult write_sweep_report(const std::string& input, const fs::path& target, Size size,
+                                const ReportOptions& options) {
+  TemporaryDirectory built{make_sibling(target, ".tmp-")};
+  const auto plot =
+      run_process({report_interpreter(), sweep_plot_script(), input, "--output",
+                   built.path.string(), "--width", std::to_string(size.width), "--height",
+                   std::to_string(size.height), "--dpi", std::to_string(options.dpi)});
+  if (!plot.started || plot.exit_code != 0) {
+    // Exit 2 is the script's own "nothing to plot / unreadable": the user's input.
+    if (plot.started && plot.exit_code == 2) {
+      throw InputError(command_line, "RESULTS", "\"" + input + "\"", tail(plot.output),
+                       "a sweep dataset with outputs and a numeric swept parameter");
+    }
+    throw std::runtime_error(fmt::format(
+        "plotting the sweep failed ({} {}, exit {}): {}", report_interpreter(), sweep_plot_script(),
+        plot.exit_code, plot.started ? tail(plot.output) : std::strerror(plot.start_error)));
+  }
+  ReportResult result;
+  result.directory = target.string();
+  result.width = size.width;
+  result.height = size.height;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(built.path, ec)) {
+    if (entry.path().extension() == ".png") result.figures.push_back(entry.path().stem().string());
+  }
+  std::sort(result.figures.begin(), result.figures.end());
+  if (result.figures.empty() || !fs::is_regular_file(built.path / "index.html", ec)) {
+    throw std::runtime_error("plotting the sweep wrote no figures or no index.html");
+  }
+  const mode_t mask = umask(0);
+  umask(mask);
+  fs::permissions(built.path, static_cast<fs::perms>(0777 & ~mask), ec);
+  swap_in(built.path, target);
+  return result;
+}
+
+}  // namespace
+
 ReportResult write_report(const std::string& input, const std::string& directory,
                           const ReportOptions& options) {
   std::error_code ec;
@@ -282,6 +342,8 @@ ReportResult write_report(const std::string& input, const std::string& directory
   }
   check_report_preconditions(directory, options);
   const Size size = parse_size(options.size);
+  if (is_sweep_dataset(input))
+    return write_sweep_report(input, normalised_target(directory), size, options);
   const nlohmann::json data =
       is_curve_csv(input) ? curve_report_data(input) : results_report_data(input, options.data);
 

@@ -214,6 +214,46 @@ void read_attributes(const Check& check, hid_t object, DatasetContents& out) {
 
 }  // namespace
 
+// What the file holds and how to load it, as text in the file itself (issue 7: "a manifest that
+// says how to load it from Python and MATLAB"): every dataset by path with its unit, then a
+// loading snippet for each. docs/dataset.md says the same at length.
+static std::string manifest(const SweepPlan& plan) {
+  std::string m = fmt::format(
+      "Raceway sweep dataset: {} cases of {} ({}).\n"
+      "/cases/status int8 [cases]: 0 not run, 1 ok, 2 failed; /cases/message, /cases/case_text "
+      "(the case TOML, runnable with `raceway run`), /cases/wall_seconds [s].\n",
+      plan.case_count, plan.path, plan.combination);
+  for (const ParameterColumn& p : plan.parameters) {
+    m += p.numeric ? fmt::format("/parameters/{} float64 [cases], unit \"{}\"\n", p.key, p.unit)
+                   : fmt::format("/parameters/{} string [cases], TOML text of the value\n", p.key);
+  }
+  for (const LabelColumn& l : plan.labels) m += fmt::format("/labels/{} string [cases]\n", l.name);
+  for (const OutputSpec& o : plan.outputs) {
+    m += fmt::format("/outputs/{} float64 [cases], unit \"{}\", NaN where not run or failed: {}\n",
+                     o.name, o.unit, o.description);
+  }
+  for (const RecordedSignal& r : plan.record) {
+    m += fmt::format("/signals/{} float64 [cases, {}] at {} Hz, unit \"{}\"\n", r.name,
+                     plan.record_samples, plan.record_sample_rate, r.unit);
+  }
+  const std::string first = plan.outputs.empty() ? "" : plan.outputs.front().name;
+  m += fmt::format(
+      "Python (h5py):\n"
+      "  import h5py, numpy as np\n"
+      "  f = h5py.File(\"dataset.h5\", \"r\")\n"
+      "  ok = f[\"cases/status\"][:] == 1\n"
+      "  y = f[\"outputs/{0}\"][:][ok]\n"
+      "  params = {{k: f[\"parameters\"][k][:] for k in f[\"parameters\"]}}\n"
+      "  (or: python/raceway_dataset.py, load(path) -> dict of numpy arrays)\n"
+      "MATLAB:\n"
+      "  ok = h5read('dataset.h5', '/cases/status') == 1;\n"
+      "  y = h5read('dataset.h5', '/outputs/{0}'); y = y(ok);\n"
+      "  n = h5readatt('dataset.h5', '/', 'case_count');\n"
+      "  (MATLAB reads [cases, samples] signals transposed: samples × cases)\n",
+      first);
+  return m;
+}
+
 void write_dataset(const SweepPlan& plan, const std::vector<std::optional<CaseResult>>& results,
                    const std::string& path) {
   const std::string partial = path + ".partial";
@@ -236,6 +276,7 @@ void write_dataset(const SweepPlan& plan, const std::vector<std::optional<CaseRe
     text_attribute(check, root, "sweep_text", plan.text);
     text_attribute(check, root, "base_case_text", plan.base_text);
     text_attribute(check, root, "combination", plan.combination);
+    text_attribute(check, root, "manifest", manifest(plan));
     number_attribute(check, root, "case_count", double(n));
     number_attribute(check, root, "cases_done", double(done));
     number_attribute(check, root, "cases_failed", double(failed));

@@ -109,7 +109,8 @@ TEST(ModesCli, RunStoresNaturalFrequenciesAndAnalyzeLabelsThem) {
   // The envelope spectrum holds modulation frequencies: no f_n labels there.
   const auto e = run_cli("analyze " + quoted(out) + " --signal shaft.x --envelope --json");
   ASSERT_EQ(e.exit_code, 0) << e.err;
-  for (const auto& p : nlohmann::json::parse(e.out)["peaks"]) {
+  const auto envelope = nlohmann::json::parse(e.out);  // named: the loop below reads into it
+  for (const auto& p : envelope["peaks"]) {
     EXPECT_EQ(p["label"].get<std::string>().rfind("f_n", 0), std::string::npos);
   }
   std::error_code ignored;

@@ -19,7 +19,9 @@
 #include "app/cli_runner.hpp"
 #include "raceway/sweep/case_runner.hpp"
 #include "raceway/sweep/dataset_file.hpp"
+#include "support/png_header.hpp"
 #include "support/scratch_directory.hpp"
+#include "support/shell_command.hpp"
 
 namespace raceway::test {
 namespace {
@@ -147,6 +149,42 @@ TEST(CliSweep, BadSweepFileExitsWithTwoNamingFileAndKey) {
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("--jobs"), std::string::npos);
   EXPECT_NE(help.out.find("--restart"), std::string::npos);
+}
+
+// `raceway report` on a sweep dataset plots every output against the swept speed (issue 7:
+// "plot each with raceway report"), PNG at the requested size, SVG and index.html.
+TEST(CliSweep, ReportPlotsOutputsAgainstTheSweptParameter) {
+  if (run_shell("/usr/bin/python3 -c 'import matplotlib, h5py' 2>/dev/null").exit_code != 0) {
+    GTEST_SKIP() << "/usr/bin/python3 cannot import matplotlib and h5py "
+                    "(Debian python3-matplotlib, python3-h5py)";
+  }
+  ScratchDirectory dir;
+  const std::string sweep = write_sweep(dir), out = dir.file("speed.h5");
+  auto r = run_cli("sweep '" + sweep + "' -o '" + out + "' --jobs 2 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The file says what it holds and how to load it (the manifest).
+  const auto dataset = sweep::read_dataset(out);
+  const std::string& manifest = dataset.text_attributes.at("manifest");
+  for (const auto& [name, values] : dataset.outputs) {
+    EXPECT_NE(manifest.find("/outputs/" + name), std::string::npos) << name << "\n" << manifest;
+  }
+  EXPECT_NE(manifest.find("h5py"), std::string::npos);
+  EXPECT_NE(manifest.find("h5read("), std::string::npos);
+  const std::string plots = dir.file("plots");
+  r = run_cli("report '" + out + "' -o '" + plots + "' --size 640x400 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  ASSERT_EQ(json["figures"].size(), 2u) << r.out;  // two outputs × one numeric axis
+  const std::string index = read_text_file(plots + "/index.html");
+  for (const auto& figure : json["figures"]) {
+    const std::string id = figure.get<std::string>();
+    const PngInfo png = read_png_header(plots + "/" + id + ".png");
+    EXPECT_TRUE(png.valid) << id;
+    EXPECT_EQ(png.width, 640u) << id;
+    EXPECT_EQ(png.height, 400u) << id;
+    EXPECT_TRUE(std::filesystem::is_regular_file(plots + "/" + id + ".svg")) << id;
+    EXPECT_NE(index.find(id + ".png"), std::string::npos) << id;
+  }
 }
 
 }  // namespace
