@@ -38,9 +38,8 @@ std::vector<double> equilibrium_state(const io::Case& c, model::SystemData& data
   return y;
 }
 
-void BM_ThesisRhs(benchmark::State& state) {
-  const int balls = static_cast<int>(state.range(0));
-  io::Case c = thesis_case(balls);
+// The right-hand side at equilibrium, time advancing by 1 µs a call (the cage shift changes).
+void time_rhs(benchmark::State& state, const io::Case& c) {
   model::SystemData data = model::make_data(c.system);
   std::vector<double> y = equilibrium_state(c, data), ydot(y.size());
   double t = 0.0;
@@ -50,6 +49,11 @@ void BM_ThesisRhs(benchmark::State& state) {
     t += 1e-6;
   }
   state.SetItemsProcessed(state.iterations());
+}
+
+void BM_ThesisRhs(benchmark::State& state) {
+  const int balls = static_cast<int>(state.range(0));
+  time_rhs(state, thesis_case(balls));
   state.counters["element_evaluations_per_s"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * 2.0 * balls, benchmark::Counter::kIsRate);
   state.counters["ns_per_element"] =
@@ -62,16 +66,7 @@ BENCHMARK(BM_ThesisRhs)->Arg(8)->Arg(16);
 // off-sized ball and an outer-race pit in one bearing, 29 orders of random inner-race waviness,
 // a ball pit and inner-ring misalignment in the other (surface layer cost per rhs).
 void BM_ThesisDefectsRhs(benchmark::State& state) {
-  io::Case c = thesis_case(8, "thesis_5dof_defects.toml");
-  model::SystemData data = model::make_data(c.system);
-  std::vector<double> y = equilibrium_state(c, data), ydot(y.size());
-  double t = 0.0;
-  for (auto _ : state) {
-    model::rhs(c.system, data, t, y.data(), ydot.data());
-    benchmark::DoNotOptimize(ydot.data());
-    t += 1e-6;
-  }
-  state.SetItemsProcessed(state.iterations());
+  time_rhs(state, thesis_case(8, "thesis_5dof_defects.toml"));
 }
 BENCHMARK(BM_ThesisDefectsRhs);
 

@@ -217,9 +217,15 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
                     motion_time, q, v, rel, rel_v, include_time_loads);
     // Defects: a misalignment tilts the rings (system frame, before the mirror map); the other
     // deviations become extra clearance per contact.
+    // Element azimuths turn with the cage; with defects the ring angles give it (each speed
+    // profile is evaluated once per rhs).
     std::span<const double> clearance, clearance_rate;
-    if (c.surface.active || c.surface.tilted) {
+    double cage = 0.0;
+    if (!(c.surface.active || c.surface.tilted)) {
+      cage = cage_angle(system, static_cast<int>(i), motion_time);
+    } else {
       const surface::RingAngles angles = ring_angles(system, c, motion_time);
+      cage = angles.cage;
       if (c.surface.tilted) {
         const auto tilt = surface::ring_tilt(c.surface, angles);
         rel[3] += tilt[0];
@@ -239,7 +245,6 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
     u << rel[0], rel[1], s * rel[2] + c.axial_offset, s * rel[3], s * rel[4];
     u_dot << rel_v[0], rel_v[1], s * rel_v[2], s * rel_v[3], s * rel_v[4];
     data.bearing_u[i] = u;
-    const double cage = cage_angle(system, static_cast<int>(i), motion_time);
     bearing::BearingData& d = data.bearings[i];
     const unsigned outputs =
         c.record_elements ? bearing::output_contact_angles : bearing::output_forces;
