@@ -18,6 +18,7 @@ packages=(
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev      # benchmarks
   clang-format          # code style
+  ccache                # compiler cache: rebuilds and repeated CI builds reuse objects
   python3-matplotlib    # `raceway report` figures (drawn by /usr/bin/python3)
   python3-h5py          # reading results files from Python (docs/results.md)
 )
