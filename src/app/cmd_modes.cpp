@@ -27,7 +27,7 @@ void add_modes_command(CLI::App& app) {
   cmd->callback([] {
     const io::Case c = io::read_case(o.case_file);
     const model::System& system = c.system;
-    if (system.dof_count == 0) {
+    if (system.state_size() == 0) {
       throw InputError({o.case_file, 0}, "body", "", "the case has no free degree of freedom",
                        "a rigid [[body]] with dofs = [\"x\", ...]");
     }
@@ -76,7 +76,9 @@ void add_modes_command(CLI::App& app) {
                   {"stiffness", stiffness},
                   {"stiffness_asymmetry", modal.stiffness_asymmetry},
                   {"modes", modes},
-                  {"damped_modes", damped}});
+                  {"damped_modes", damped},
+                  {"connector_states", system.first_order_count},
+                  {"real_roots", modal.real_roots}});
       return;
     }
     fmt::print("{}: {} DOFs, linearised at the static equilibrium ({} iterations)\n", o.case_file,
@@ -98,6 +100,16 @@ void add_modes_command(CLI::App& app) {
         fmt::print("{:>14.6g} {:>14.6g} {:>10.4g}  {:<24}\n", d.frequency, d.undamped_frequency,
                    d.damping_ratio, model::dof_label(system, d.dominant_dof));
       }
+    }
+    if (system.first_order_count > 0) {
+      // With connector states the undamped table sees them relaxed; the state-space roots are
+      // the answer, and the real ones are their relaxations.
+      fmt::print(
+          "\n{} connector state(s) (Maxwell elements): the undamped table treats them as "
+          "relaxed; the damped roots above include them.\nreal roots [1/s]:",
+          system.first_order_count);
+      for (double r : modal.real_roots) fmt::print(" {:.6g}", r);
+      fmt::print("\n");
     }
   });
 }

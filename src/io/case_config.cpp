@@ -306,6 +306,23 @@ void read_spring_connector(TableReader& t, const BodyIndex& bodies, model::Syste
   system.springs.push_back(std::move(s));
 }
 
+// A spring in series with a dashpot (DESIGN.md §6: a connector that owns first-order states).
+void read_maxwell_connector(TableReader& t, const BodyIndex& bodies, model::System& system) {
+  model::MaxwellElement e;
+  e.name = checked_name(
+      t, t.optional_string("name").value_or(fmt::format("maxwell_{}", system.maxwells.size() + 1)));
+  read_between(t, bodies, e.body_a, e.body_b, e.position_a, e.position_b);
+  const std::vector<int> dofs = read_dofs(t, "dofs", true);
+  const double k = positive(t, "stiffness", Dimension::stiffness);
+  const double c = positive(t, "damping", Dimension::damping);
+  for (int dof : dofs) {
+    e.stiffness[dof] = k;
+    e.damping[dof] = c;
+  }
+  t.finish();
+  system.maxwells.push_back(std::move(e));
+}
+
 void read_gap_connector(TableReader& t, const BodyIndex& bodies, model::System& system) {
   model::Gap g;
   g.name = checked_name(
@@ -486,8 +503,9 @@ Case read_case_text(const std::string& text, const std::string& origin,
 
   for (TableReader& t : root.table_list("connector")) {
     const std::string type =
-        t.choice("type", {"bearing", "spring_damper", "gap", "preload_spring"});
+        t.choice("type", {"bearing", "spring_damper", "gap", "preload_spring", "maxwell"});
     if (type == "bearing") read_bearing_connector(t, bodies, system);
+    if (type == "maxwell") read_maxwell_connector(t, bodies, system);
     if (type == "spring_damper") read_spring_connector(t, bodies, system, false);
     if (type == "preload_spring") read_spring_connector(t, bodies, system, true);
     if (type == "gap") read_gap_connector(t, bodies, system);
@@ -651,6 +669,24 @@ std::string resolved_config(const Case& c) {
                     {"gap", g.gap},
                     {"stiffness", g.stiffness},
                     {"damping", g.damping}});
+  }
+  for (const model::MaxwellElement& e : s.maxwells) {
+    toml::array dofs;
+    double k = 0.0, c = 0.0;
+    for (int dof = 0; dof < model::kDofCount; ++dof) {
+      if (e.state_index[dof] < 0) continue;
+      dofs.push_back(model::kDofNames[dof]);
+      k = e.stiffness[dof];
+      c = e.damping[dof];
+    }
+    connectors.push_back(
+        toml::table{{"type", "maxwell"},
+                    {"name", e.name},
+                    {"between", toml::array{body_name(e.body_a), body_name(e.body_b)}},
+                    {"positions", numbers({e.position_a, e.position_b})},
+                    {"dofs", std::move(dofs)},
+                    {"stiffness", k},
+                    {"damping", c}});
   }
   root.insert("connector", std::move(connectors));
   toml::array loads;

@@ -23,7 +23,10 @@ EquilibriumResult static_equilibrium(const System& system, SystemData& data,
                                      std::vector<double> start) {
   const int n = system.dof_count;
   EquilibriumResult result;
-  if (n == 0) return result;
+  if (n == 0) {
+    result.first_order = relaxed_first_order_states(system, nullptr);
+    return result;
+  }
   const std::vector<double> zero_velocity(static_cast<size_t>(n), 0.0);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
   if (static_cast<int>(start.size()) == n) q = Eigen::Map<Eigen::VectorXd>(start.data(), n);
@@ -100,6 +103,7 @@ EquilibriumResult static_equilibrium(const System& system, SystemData& data,
         system.bodies[system.dof_body[worst]].name, result.residual, tolerance));
   }
   result.displacement.assign(q.data(), q.data() + n);
+  result.first_order = relaxed_first_order_states(system, result.displacement.data());
   return result;
 }
 

@@ -40,6 +40,14 @@ void dominant(const Eigen::VectorXd& mass, const Vector& shape, int& dof, double
 
 }  // namespace
 
+// The two halves of modal_analysis (undamped K, M modes; state-matrix modes).
+static void undamped_modes(const System& system, SystemData& data,
+                           std::span<const double> displacement, const ModeOptions& options,
+                           ModalAnalysis& result);
+static void damped_modes(const System& system, SystemData& data,
+                         std::span<const double> displacement, const ModeOptions& options,
+                         ModalAnalysis& result);
+
 std::string dof_label(const System& system, int dof) {
   return system.bodies[static_cast<size_t>(system.dof_body[static_cast<size_t>(dof)])].name + "." +
          kDofNames[static_cast<size_t>(system.dof_axis[static_cast<size_t>(dof)])];
@@ -74,7 +82,17 @@ ModalAnalysis modal_analysis(const System& system, SystemData& data,
   const int n = system.dof_count;
   ModalAnalysis result;
   result.mass = Eigen::Map<const Eigen::VectorXd>(system.dof_inertia.data(), n);
-  if (n == 0) return result;
+  if (system.state_size() == 0) return result;
+  if (n > 0) undamped_modes(system, data, displacement, options, result);
+  if (!options.damped) return result;
+  damped_modes(system, data, displacement, options, result);
+  return result;
+}
+
+static void undamped_modes(const System& system, SystemData& data,
+                           std::span<const double> displacement, const ModeOptions& options,
+                           ModalAnalysis& result) {
+  const int n = system.dof_count;
   result.stiffness = stiffness_matrix(system, data, displacement, options);
   const Eigen::MatrixXd& k = result.stiffness;
   const double k_max = k.cwiseAbs().maxCoeff();
@@ -106,18 +124,29 @@ ModalAnalysis modal_analysis(const System& system, SystemData& data,
     dominant(result.mass, phi, mode.dominant_dof, mode.dominant_share);
     result.modes.push_back(std::move(mode));
   }
+}
 
-  if (!options.damped) return result;
-  // Damped: A = ∂ẏ/∂y of rhs at t = 0, y = [q₀, 0].
-  const int states = 2 * n;
+static void damped_modes(const System& system, SystemData& data,
+                         std::span<const double> displacement, const ModeOptions& options,
+                         ModalAnalysis& result) {
+  const int n = system.dof_count;
+  // Damped: A = ∂ẏ/∂y of rhs at t = 0, y = [q₀, 0, z₀] with the connector states relaxed at q₀
+  // (the augmented first-order system when connectors own states).
+  const int states = system.state_size();
   std::vector<double> y(static_cast<size_t>(states), 0.0);
   std::copy(displacement.begin(), displacement.end(), y.begin());
+  const std::vector<double> relaxed = relaxed_first_order_states(system, y.data());
+  std::copy(relaxed.begin(), relaxed.end(), y.begin() + 2 * n);
   std::vector<double> plus(static_cast<size_t>(states)), minus(static_cast<size_t>(states));
   Eigen::MatrixXd a(states, states);
   for (int j = 0; j < states; ++j) {
-    const bool rotation = system.dof_axis[static_cast<size_t>(j % n)] >= 3;
-    const double h = j < n ? (rotation ? options.angle_step : options.length_step)
-                           : (rotation ? options.angular_step : options.velocity_step);
+    // Steps by unit: displacements and connector strokes (m, rad) like q, velocities like q̇.
+    const bool first_order = j >= 2 * n;
+    const bool rotation = (first_order ? system.first_order_axis[static_cast<size_t>(j - 2 * n)]
+                                       : system.dof_axis[static_cast<size_t>(j % n)]) >= 3;
+    const bool velocity = j >= n && !first_order;
+    const double h = !velocity ? (rotation ? options.angle_step : options.length_step)
+                               : (rotation ? options.angular_step : options.velocity_step);
     const double y0 = y[static_cast<size_t>(j)];
     y[static_cast<size_t>(j)] = y0 + h;
     rhs(system, data, 0.0, y.data(), plus.data());
@@ -128,17 +157,25 @@ ModalAnalysis modal_analysis(const System& system, SystemData& data,
       a(i, j) = (plus[static_cast<size_t>(i)] - minus[static_cast<size_t>(i)]) / (2.0 * h);
     }
   }
-  // The upper half is exactly [0 I]: the differences of ẋ = v are exact up to round-off.
+  // The rows of q̇ = v are exactly [0 I 0]: the differences are exact up to round-off.
   a.topRows(n).setZero();
-  a.topRightCorner(n, n).setIdentity();
+  a.block(0, n, n, n).setIdentity();
   Eigen::EigenSolver<Eigen::MatrixXd> state_solver(a);
   if (state_solver.info() != Eigen::Success) {
     throw std::runtime_error(
         "modal analysis: the state-matrix eigenvalue problem did not converge");
   }
+  std::vector<double> real_roots;
+  double largest_root = 0.0;
+  for (int i = 0; i < states; ++i)
+    largest_root = std::max(largest_root, std::abs(state_solver.eigenvalues()[i]));
   for (int i = 0; i < states; ++i) {
     const std::complex<double> lambda = state_solver.eigenvalues()[i];
-    if (!(lambda.imag() > 1e-9 * std::abs(lambda))) continue;
+    if (std::abs(lambda.imag()) <= 1e-9 * std::abs(lambda)) {
+      real_roots.push_back(lambda.real());
+      continue;
+    }
+    if (!(lambda.imag() > 0.0)) continue;
     DampedMode mode;
     mode.eigenvalue = lambda;
     mode.frequency = lambda.imag() / kTwoPi;
@@ -148,11 +185,17 @@ ModalAnalysis modal_analysis(const System& system, SystemData& data,
     dominant(result.mass, shape, mode.dominant_dof, mode.dominant_share);
     result.damped.push_back(mode);
   }
+  // Non-oscillatory roots: relaxation of connector states, overdamped motions, zero roots.
+  for (double& r : real_roots) {
+    if (std::abs(r) <= options.zero_threshold * largest_root) r = 0.0;
+  }
+  std::sort(real_roots.begin(), real_roots.end(),
+            [](double x, double y_root) { return std::abs(x) < std::abs(y_root); });
+  result.real_roots = std::move(real_roots);
   std::sort(result.damped.begin(), result.damped.end(),
             [](const DampedMode& x, const DampedMode& y_mode) {
               return std::abs(x.eigenvalue) < std::abs(y_mode.eigenvalue);
             });
-  return result;
 }
 
 }  // namespace raceway::model

@@ -140,8 +140,17 @@ void finalise(System& system) {
   system.dof_inertia.clear();
   system.dof_body.clear();
   system.dof_axis.clear();
+  system.blocks.clear();
   for (size_t b = 0; b < system.bodies.size(); ++b) {
     Body& body = system.bodies[b];
+    StateBlock block{StateOwner::body,
+                     static_cast<int>(b),
+                     body.name,
+                     StateOrder::second,
+                     system.dof_count,
+                     0,
+                     {},
+                     {}};
     for (int k = 0; k < kDofCount; ++k) {
       if (body.kind != BodyKind::rigid || body.state_index[k] < 0) {
         body.state_index[k] = -1;
@@ -156,8 +165,55 @@ void finalise(System& system) {
       system.dof_inertia.push_back(inertia);
       system.dof_body.push_back(static_cast<int>(b));
       system.dof_axis.push_back(k);
+      block.names.emplace_back(kDofNames[k]);
+      block.axis.push_back(k);
     }
+    block.size = static_cast<int>(block.names.size());
+    if (block.size > 0) system.blocks.push_back(std::move(block));
   }
+  // Connector-owned first-order states follow in z, one block per stateful connector.
+  system.first_order_count = 0;
+  system.first_order_axis.clear();
+  for (size_t i = 0; i < system.maxwells.size(); ++i) {
+    MaxwellElement& e = system.maxwells[i];
+    StateBlock block{StateOwner::maxwell,
+                     static_cast<int>(i),
+                     e.name,
+                     StateOrder::first,
+                     system.first_order_count,
+                     0,
+                     {},
+                     {}};
+    for (int k = 0; k < kDofCount; ++k) {
+      e.state_index[k] = -1;
+      if (e.stiffness[k] == 0.0 && e.damping[k] == 0.0) continue;
+      if (!(e.stiffness[k] > 0.0 && e.damping[k] > 0.0)) {
+        throw std::invalid_argument("Maxwell element '" + e.name +
+                                    "' needs both a stiffness and a "
+                                    "damping > 0 in " +
+                                    kDofNames[k]);
+      }
+      e.state_index[k] = system.first_order_count++;
+      system.first_order_axis.push_back(k);
+      block.names.push_back(std::string("stroke.") + kDofNames[k]);
+      block.axis.push_back(k);
+    }
+    block.size = static_cast<int>(block.names.size());
+    if (block.size > 0) system.blocks.push_back(std::move(block));
+  }
+}
+
+std::string state_label(const System& system, int index) {
+  const int n = system.dof_count;
+  const bool velocity = index >= n && index < 2 * n;
+  const int local = index < n ? index : index < 2 * n ? index - n : index - 2 * n;
+  const StateOrder order = index < 2 * n ? StateOrder::second : StateOrder::first;
+  for (const StateBlock& b : system.blocks) {
+    if (b.order != order || local < b.offset || local >= b.offset + b.size) continue;
+    const std::string& name = b.names[static_cast<size_t>(local - b.offset)];
+    return b.owner_name + (velocity ? ".velocity." : ".") + name;
+  }
+  return "state_" + std::to_string(index);
 }
 
 SystemData make_data(const System& system) {
@@ -174,6 +230,8 @@ SystemData make_data(const System& system) {
   }
   data.gap_force.assign(system.gaps.size(), 0.0);
   data.spring_force.assign(system.springs.size(), {});
+  data.maxwell_force.assign(system.maxwells.size(), {});
+  data.first_order_rate.assign(static_cast<size_t>(system.first_order_count), 0.0);
   return data;
 }
 
@@ -205,6 +263,25 @@ double cage_angle(const System& system, int bearing, double t) {
 
 void generalised_forces(const System& system, SystemData& data, double t, const double* q,
                         const double* v, bool include_time_loads) {
+  generalised_forces(system, data, t, q, v, nullptr, include_time_loads);
+}
+
+std::vector<double> relaxed_first_order_states(const System& system, const double* q) {
+  std::vector<double> z(static_cast<size_t>(system.first_order_count), 0.0);
+  const std::vector<double> zero(static_cast<size_t>(system.dof_count), 0.0);
+  for (const MaxwellElement& e : system.maxwells) {
+    Vec5 delta{}, delta_v{};
+    relative_motion(system, e.body_a, e.position_a, e.body_b, e.position_b, 0.0, q, zero.data(),
+                    delta, delta_v, false);
+    for (int k = 0; k < kDofCount; ++k) {
+      if (e.state_index[k] >= 0) z[static_cast<size_t>(e.state_index[k])] = delta[k];
+    }
+  }
+  return z;
+}
+
+void generalised_forces(const System& system, SystemData& data, double t, const double* q,
+                        const double* v, const double* z, bool include_time_loads) {
   std::fill(data.force.begin(), data.force.end(), 0.0);
   // With time loads off (statics), the base rests and shafts do not turn.
   const double motion_time = include_time_loads ? t : 0.0;
@@ -301,6 +378,34 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
     add_point_force(system.bodies[g.body_b], g.position_b, on_b, data.force);
   }
 
+  // Maxwell elements: the stage reads its block of z and writes its block of ż. Relaxed (z
+  // absent, statics): w = Δ, no force, ż = 0.
+  for (size_t i = 0; i < system.maxwells.size(); ++i) {
+    const MaxwellElement& e = system.maxwells[i];
+    Vec5 on_b{};
+    if (z != nullptr) {
+      Vec5 delta{}, delta_v{};
+      relative_motion(system, e.body_a, e.position_a, e.body_b, e.position_b, motion_time, q, v,
+                      delta, delta_v, include_time_loads);
+      for (int k = 0; k < kDofCount; ++k) {
+        const int index = e.state_index[k];
+        if (index < 0) continue;
+        const double f = e.stiffness[k] * (delta[k] - z[index]);
+        on_b[k] = f;
+        data.first_order_rate[static_cast<size_t>(index)] = f / e.damping[k];
+      }
+    } else {
+      for (int k = 0; k < kDofCount; ++k) {
+        if (e.state_index[k] >= 0)
+          data.first_order_rate[static_cast<size_t>(e.state_index[k])] = 0.0;
+      }
+    }
+    data.maxwell_force[i] = on_b;
+    const Vec5 on_a = {-on_b[0], -on_b[1], -on_b[2], -on_b[3], -on_b[4]};
+    add_point_force(system.bodies[e.body_a], e.position_a, on_a, data.force);
+    add_point_force(system.bodies[e.body_b], e.position_b, on_b, data.force);
+  }
+
   // Gravity and external viscous damping (to ground) of rigid bodies.
   for (const Body& body : system.bodies) {
     if (body.kind != BodyKind::rigid) continue;
@@ -345,9 +450,11 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
 
 bool rhs(const System& system, SystemData& data, double t, const double* y, double* ydot) {
   const int n = system.dof_count;
+  const int m = system.first_order_count;
   const double* q = y;
   const double* v = y + n;
-  generalised_forces(system, data, t, q, v, true);
+  const double* z = y + 2 * n;
+  generalised_forces(system, data, t, q, v, z, true);
   ++data.rhs_evaluations;
   if (system.gyroscopic) {
     // I_d θ̈x + I_p (Ω θ̇y + Ω̇ θy) = M_x,  I_d θ̈y − I_p (Ω θ̇x + Ω̇ θx) = M_y (small tilt of the
@@ -365,6 +472,10 @@ bool rhs(const System& system, SystemData& data, double t, const double* y, doub
     ydot[i] = v[i];
     ydot[n + i] = data.force[i] / system.dof_inertia[i];
     finite = finite && std::isfinite(ydot[n + i]);
+  }
+  for (int i = 0; i < m; ++i) {
+    ydot[2 * n + i] = data.first_order_rate[static_cast<size_t>(i)];
+    finite = finite && std::isfinite(ydot[2 * n + i]);
   }
   return finite;
 }
@@ -388,6 +499,17 @@ double mechanical_energy(const System& system, SystemData& data, double t, const
   for (size_t i = 0; i < system.gaps.size(); ++i) {
     const double f = data.gap_force[i];
     if (f > 0.0) energy += 0.5 * f * f / system.gaps[i].stiffness;
+  }
+  // Maxwell springs store ½ k (Δ − w)² (the dashpot only dissipates).
+  for (const MaxwellElement& e : system.maxwells) {
+    Vec5 delta{}, delta_v{};
+    relative_motion(system, e.body_a, e.position_a, e.body_b, e.position_b, 0.0, q, v, delta,
+                    delta_v, false);
+    for (int k = 0; k < kDofCount; ++k) {
+      if (e.state_index[k] < 0) continue;
+      const double stretch = delta[k] - y[2 * n + e.state_index[k]];
+      energy += 0.5 * e.stiffness[k] * stretch * stretch;
+    }
   }
   for (const Body& body : system.bodies) {
     if (body.kind != BodyKind::rigid) continue;

@@ -92,6 +92,21 @@ Recorder make_recorder(const model::System& system) {
             "force of the spring on its second body");
     }
   }
+  for (const model::MaxwellElement& e : system.maxwells) {
+    for (int k = 0; k < model::kDofCount; ++k) {
+      if (e.state_index[k] < 0) continue;
+      r.add(e.name + ".force." + kDofNames[k], k < 3 ? "N" : "N*m",
+            "force of the Maxwell element on its second body");
+    }
+  }
+  // Connector-owned first-order states, by their blocks: "<connector>.<state>".
+  for (const model::StateBlock& b : system.blocks) {
+    if (b.order != model::StateOrder::first) continue;
+    for (int i = 0; i < b.size; ++i) {
+      r.add(b.owner_name + "." + b.names[static_cast<size_t>(i)],
+            displacement_unit(b.axis[static_cast<size_t>(i)]), "connector state");
+    }
+  }
   r.row.resize(r.channels.size());
   return r;
 }
@@ -163,28 +178,51 @@ void fill_row(const model::System& system, model::SystemData& data, Recorder& r,
       r.row[c++] = data.spring_force[i][k];
     }
   }
+  for (size_t i = 0; i < system.maxwells.size(); ++i) {
+    for (int k = 0; k < model::kDofCount; ++k) {
+      if (system.maxwells[i].state_index[k] >= 0) r.row[c++] = data.maxwell_force[i][k];
+    }
+  }
+  const size_t first_order = static_cast<size_t>(2 * n);
+  for (const model::StateBlock& b : system.blocks) {
+    if (b.order != model::StateOrder::first) continue;
+    for (int i = 0; i < b.size; ++i)
+      r.row[c++] = y[first_order + static_cast<size_t>(b.offset + i)];
+  }
 }
 
 std::vector<Attribute> natural_frequency_attributes(const model::System& system,
                                                     model::SystemData& data,
                                                     std::vector<double> equilibrium) {
-  std::string status = "at the static equilibrium";
-  std::vector<model::Mode> modes;
+  // Connector states (Maxwell elements) make the support frequency-dependent: the undamped
+  // modes would see them relaxed, so such a system is labelled with the damped frequencies of
+  // the augmented first-order system instead.
+  const bool augmented = system.first_order_count > 0;
+  std::string status = augmented ? "damped modes of the augmented first-order system at the "
+                                   "static equilibrium (connector states)"
+                                 : "at the static equilibrium";
+  std::vector<std::pair<double, int>> frequencies;  // [Hz], dominant DOF
   try {
     if (static_cast<int>(equilibrium.size()) != system.dof_count) {
       equilibrium = model::static_equilibrium(system, data).displacement;
     }
-    modes = model::modal_analysis(system, data, equilibrium, {.damped = false}).modes;
+    const model::ModalAnalysis modal =
+        model::modal_analysis(system, data, equilibrium, {.damped = augmented});
+    if (augmented) {
+      for (const auto& d : modal.damped) frequencies.emplace_back(d.frequency, d.dominant_dof);
+    } else {
+      for (const auto& m : modal.modes) frequencies.emplace_back(m.frequency, m.dominant_dof);
+    }
   } catch (const std::exception& error) {  // ComputeError: no equilibrium; the run goes on
     status = std::string("not computed: ") + error.what();
   }
   std::vector<Attribute> out;
-  out.push_back({"natural_frequency_count", false, {}, double(modes.size())});
+  out.push_back({"natural_frequency_count", false, {}, double(frequencies.size())});
   out.push_back({"natural_frequency_status", true, status, 0.0});
-  for (size_t k = 0; k < modes.size(); ++k) {
-    out.push_back({fmt::format("natural_frequency_{}", k + 1), false, {}, modes[k].frequency});
+  for (size_t k = 0; k < frequencies.size(); ++k) {
+    out.push_back({fmt::format("natural_frequency_{}", k + 1), false, {}, frequencies[k].first});
     out.push_back({fmt::format("natural_frequency_{}_dof", k + 1), true,
-                   model::dof_label(system, modes[k].dominant_dof), 0.0});
+                   model::dof_label(system, frequencies[k].second), 0.0});
   }
   return out;
 }
@@ -222,13 +260,18 @@ void store(io::ResultsWriter& writer, const std::vector<Attribute>& attributes) 
 
 CaseRun::CaseRun(const io::Case& c) : case_(&c), data_(model::make_data(c.system)) {
   const int n = c.system.dof_count;
-  initial_.assign(static_cast<size_t>(2 * n), 0.0);
+  initial_.assign(static_cast<size_t>(c.system.state_size()), 0.0);
   if (c.simulation.initial_state == io::InitialState::equilibrium) {
     const auto eq = model::static_equilibrium(c.system, data_);
     std::copy(eq.displacement.begin(), eq.displacement.end(), initial_.begin());
     equilibrium_iterations_ = eq.iterations;
     equilibrium_ = eq.displacement;
   }
+  // Connector states start relaxed at the start displacement (before the release offsets: an
+  // offset is applied at once, a dashpot does not follow it instantly), so a run that starts
+  // from equilibrium starts at rest.
+  const std::vector<double> relaxed = model::relaxed_first_order_states(c.system, initial_.data());
+  std::copy(relaxed.begin(), relaxed.end(), initial_.begin() + 2 * n);
   for (int i = 0; i < n; ++i) {
     initial_[static_cast<size_t>(i)] += c.initial_offset[static_cast<size_t>(i)];
     initial_[static_cast<size_t>(n + i)] = c.initial_velocity[static_cast<size_t>(i)];

@@ -53,7 +53,7 @@ struct SolverDeleter {
 // Check the state after an output step: finite and not running away.
 std::string check_state(const model::System& system, const double* y, double limit) {
   const int n = system.dof_count;
-  for (int i = 0; i < 2 * n; ++i) {
+  for (int i = 0; i < system.state_size(); ++i) {
     if (!std::isfinite(y[i])) return "the state became non-finite (NaN or Inf)";
   }
   for (int i = 0; i < n; ++i) {
@@ -149,7 +149,9 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
   const int n = system.dof_count;
   for (sunindextype i = 0; i < size; ++i) {
     y_data[i] = y0[static_cast<size_t>(i)];
-    tol_data[i] = options.absolute_tolerance * (i < n ? 1.0 : options.velocity_scale);
+    // Displacements and connector states (strokes, in m or rad) get the displacement tolerance,
+    // velocities the scaled one.
+    tol_data[i] = options.absolute_tolerance * (i >= n && i < 2 * n ? options.velocity_scale : 1.0);
   }
 
   std::unique_ptr<_generic_SUNMatrix, MatrixDeleter> matrix;

@@ -71,9 +71,11 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-TEST(CliSweep, KilledSweepLeavesAReadableFileAndResumesToTheSameResult) {
-  ScratchDirectory dir;
-  const std::string sweep_file = write_sweep(dir);
+// Run `raceway sweep` in a child, SIGKILL it once a few cases are journaled, check the
+// snapshot, rerun to completion and compare with an uninterrupted run bit for bit.
+void expect_kill_and_resume_bit_identical(const ScratchDirectory& dir,
+                                          const std::string& sweep_file, std::size_t cases,
+                                          std::size_t outputs) {
   const std::string out = dir.file("killed.h5");
   const pid_t child = fork();
   ASSERT_GE(child, 0);
@@ -85,7 +87,7 @@ TEST(CliSweep, KilledSweepLeavesAReadableFileAndResumesToTheSameResult) {
           "1", static_cast<char*>(nullptr));
     _exit(127);
   }
-  // Kill it once a few cases are journaled (each case takes tens of milliseconds).
+  // Kill it once a few cases are journaled (each case takes milliseconds or more).
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   std::size_t seen = 0;
   while (std::chrono::steady_clock::now() < deadline) {
@@ -102,7 +104,7 @@ TEST(CliSweep, KilledSweepLeavesAReadableFileAndResumesToTheSameResult) {
   // The snapshot under the final name opens and says it is partial.
   const auto snapshot = sweep::read_dataset(out);
   EXPECT_EQ(snapshot.numeric_attributes.at("complete"), 0.0);
-  EXPECT_EQ(snapshot.status.size(), 40u);
+  EXPECT_EQ(snapshot.status.size(), cases);
   const std::vector<std::size_t> journaled = journaled_cases(out + ".journal");
   const std::set<std::size_t> unique(journaled.begin(), journaled.end());
   EXPECT_EQ(unique.size(), journaled.size());
@@ -112,8 +114,8 @@ TEST(CliSweep, KilledSweepLeavesAReadableFileAndResumesToTheSameResult) {
   ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
   const auto j = nlohmann::json::parse(rerun.out);
   EXPECT_EQ(j.at("cases_resumed").get<std::size_t>(), journaled.size());
-  EXPECT_EQ(j.at("cases_run").get<std::size_t>(), 40u - journaled.size()) << "no case twice";
-  EXPECT_EQ(j.at("cases_done").get<std::size_t>(), 40u);
+  EXPECT_EQ(j.at("cases_run").get<std::size_t>(), cases - journaled.size()) << "no case twice";
+  EXPECT_EQ(j.at("cases_done").get<std::size_t>(), cases);
   EXPECT_FALSE(std::filesystem::exists(out + ".journal"));
 
   const std::string straight = dir.file("straight.h5");
@@ -122,12 +124,42 @@ TEST(CliSweep, KilledSweepLeavesAReadableFileAndResumesToTheSameResult) {
   const auto a = sweep::read_dataset(out);
   const auto b = sweep::read_dataset(straight);
   EXPECT_EQ(a.numeric_attributes.at("complete"), 1.0);
-  ASSERT_EQ(a.outputs.size(), 2u);
+  ASSERT_EQ(a.outputs.size(), outputs);
   for (const auto& [name, values] : b.outputs) {
     EXPECT_TRUE(same_bits(values, a.outputs.at(name))) << name;
     for (double v : values) EXPECT_TRUE(std::isfinite(v)) << name;
   }
-  EXPECT_EQ(a.status, std::vector<int>(40, 1));
+  EXPECT_EQ(a.status, std::vector<int>(cases, 1));
+}
+
+TEST(CliSweep, KilledSweepLeavesAReadableFileAndResumesToTheSameResult) {
+  ScratchDirectory dir;
+  expect_kill_and_resume_bit_identical(dir, write_sweep(dir), 40, 2);
+}
+
+// The same over a case whose state has connector-owned blocks (a Maxwell arm's stroke): the
+// resumed dataset equals the uninterrupted one bit for bit.
+TEST(CliSweep, SweepOverAMaxwellMountResumesBitIdentical) {
+  ScratchDirectory dir;
+  const std::string path = dir.file("mount_sweep.toml");
+  std::ofstream(path) << "[sweep]\nbase = \"" << RACEWAY_SOURCE_DIR
+                      << R"(/examples/viscoelastic_mount.toml"
+[[sweep.axis]]
+key = "simulation.duration"
+values = ["0.5 s"]
+[[sweep.axis]]
+key = "connector[1].damping"
+logspace = ["40 N*s/m", "4000 N*s/m", 40]
+[[sweep.output]]
+type = "rms"
+signal = "instrument.acceleration.z"
+skip = "0.1 s"
+[[sweep.output]]
+type = "peak_to_peak"
+signal = "mount_arm.stroke.z"
+skip = "0.1 s"
+)";
+  expect_kill_and_resume_bit_identical(dir, path, 40, 2);
 }
 
 TEST(CliSweep, BadSweepFileExitsWithTwoNamingFileAndKey) {

@@ -18,10 +18,12 @@
 // not enter the undamped modes.
 //
 // Damped modes (optional). The first-order state matrix A = ∂ẏ/∂y of model::rhs at t = 0,
-// y = [q₀, 0] (central differences; velocity steps 1 µm/s and 10 µrad/s), includes external and
-// contact damping, spring–damper damping and gyroscopic coupling; its eigenvalues λ with Im λ > 0
-// are the oscillatory modes: damped frequency f_d = Im λ / 2π, ζ = −Re λ / |λ|. Real eigenvalues
-// (overdamped motions, zero roots of unsupported DOFs) are left out.
+// y = [q₀, 0, z₀] (central differences; velocity steps 1 µm/s and 10 µrad/s; z₀ the relaxed
+// connector states, stepped like displacements), includes external and contact damping,
+// spring–damper damping, gyroscopic coupling and connector states (Maxwell elements: the
+// augmented first-order eigenproblem of DESIGN.md §6); its eigenvalues λ with Im λ > 0 are the
+// oscillatory modes: damped frequency f_d = Im λ / 2π, ζ = −Re λ / |λ|. Real eigenvalues
+// (relaxation, overdamped motions, zero roots of unsupported DOFs) are listed apart.
 //
 // Mode shapes: φᵀ M φ = 1, sign such that the largest |φ_i| is positive. The dominant DOF of a
 // mode is the one with the largest share m_i φ_i² of its modal kinetic energy (unit-consistent
@@ -72,6 +74,10 @@ struct ModalAnalysis {
   double stiffness_asymmetry = 0.0;  ///< max|K − Kᵀ| / max|K| (0 for an empty K)
   std::vector<Mode> modes;           ///< ascending ω²
   std::vector<DampedMode> damped;    ///< ascending |λ|; empty unless ModeOptions::damped
+  /// Real roots λ [1/s] of the damped system, ascending |λ| (|λ| below zero_threshold × the
+  /// largest root set to 0): relaxation of connector states (a Maxwell element's −k/c in the
+  /// stiff-support limit), overdamped motions, rigid-body zeros.
+  std::vector<double> real_roots;
 };
 
 /// Tangent stiffness K = −∂F/∂q at displacement q (n) by central differences (statics forces).

@@ -23,6 +23,13 @@
 //
 // Frame: z along the shaft, x and y radial, angles from x towards y; gravity is a load with a
 // configurable direction (the thesis' convention is gravity along +x).
+//
+// State layout (DESIGN.md §6 "state blocks"): y = [q (n), q̇ (n), z (m)]. q holds the
+// second-order DOFs of the bodies, z the first-order states that connectors own (a Maxwell
+// element's dashpot stroke; later elastomer, friction and element states). Every owner declares
+// one StateBlock: where its states sit, their names and units for the recorder, and it is the
+// only writer of its block's derivatives. Stateless connectors (bearings, springs, gaps) own no
+// block and cost nothing extra. With m = 0 the layout is exactly the historical [q, q̇].
 #pragma once
 
 #include <array>
@@ -89,6 +96,44 @@ struct BearingConnector {
   surface::SurfaceModel surface;
 };
 
+/// Maxwell element: a spring k in series with a dashpot c between two bodies, per DOF. Its
+/// first-order state is the dashpot stroke w; with Δ = q_A − q_B (at the two points)
+///   c ẇ = k (Δ − w),   force on body B  f = k (Δ − w) = c ẇ,  on body A −f,
+/// so a held deflection relaxes with τ = c/k and K*(ω) = k iωc/(k + iωc) (thesis ch. 7 builds its
+/// viscoelastic supports from such arms). In statics the element is relaxed (w = Δ, f = 0).
+struct MaxwellElement {
+  std::string name;
+  int body_a = -1;
+  int body_b = -1;
+  double position_a = 0.0;  ///< axial offset on body A [m]
+  double position_b = 0.0;
+  std::array<double, kDofCount> stiffness{};  ///< k [N/m] or [N m/rad], 0 = DOF absent
+  std::array<double, kDofCount> damping{};    ///< c [N s/m] or [N m s/rad]
+  /// Index of w in the first-order part z of the state (finalise), −1 = DOF absent.
+  std::array<int, kDofCount> state_index{-1, -1, -1, -1, -1};
+};
+
+enum class StateOrder {
+  second,  ///< DOFs with q and q̇ (bodies)
+  first,   ///< states with their own first-order law (connector internals)
+};
+
+enum class StateOwner { body, maxwell };
+
+/// One owner's contiguous part of the state vector (DESIGN.md §6).
+struct StateBlock {
+  StateOwner owner = StateOwner::body;
+  int owner_index = -1;  ///< into System::bodies or System::maxwells
+  std::string owner_name;
+  StateOrder order = StateOrder::second;
+  /// Second order: index of the first DOF in q (its velocity is at n + offset in y).
+  /// First order: index of the first state in z (in y at 2n + offset).
+  int offset = 0;
+  int size = 0;
+  std::vector<std::string> names;  ///< per state, e.g. "x", "theta_y", "stroke.z"
+  std::vector<int> axis;           ///< per state, 0..4: translation (m) or rotation (rad) DOF
+};
+
 /// Linear spring–damper between two bodies, per DOF (a zero stiffness and damping DOF is absent).
 /// force on body B = k (q_A − q_B − preload_length) + c (q̇_A − q̇_B) + preload_force, and the
 /// opposite on A. Preload forces act as if the spring were compressed at zero displacement.
@@ -140,6 +185,7 @@ struct System {
   std::vector<SpringDamper> springs;
   std::vector<Gap> gaps;
   std::vector<Load> loads;
+  std::vector<MaxwellElement> maxwells;
   std::vector<SpeedProfile> speed_profiles;
   BaseExcitation excitation = BaseExcitation::none();
   bool excited = false;             ///< an excitation moves the base body
@@ -147,15 +193,26 @@ struct System {
   bool gyroscopic = false;          ///< include I_p Ω θ̇ coupling
   std::array<double, 3> gravity{};  ///< [m/s²], applied to every rigid body
 
-  int dof_count = 0;                ///< n: size of q (the state is y = [q, q̇], size 2n)
-  std::vector<double> dof_inertia;  ///< mass or I_d per state DOF (n)
-  std::vector<int> dof_body;        ///< body of each state DOF (n)
-  std::vector<int> dof_axis;        ///< 0..4 of each state DOF (n)
+  int dof_count = 0;                  ///< n: size of q
+  std::vector<double> dof_inertia;    ///< mass or I_d per state DOF (n)
+  std::vector<int> dof_body;          ///< body of each state DOF (n)
+  std::vector<int> dof_axis;          ///< 0..4 of each state DOF (n)
+  int first_order_count = 0;          ///< m: size of z (connector-owned first-order states)
+  std::vector<int> first_order_axis;  ///< 0..4 of each first-order state (m): its unit
+  std::vector<StateBlock> blocks;     ///< bodies first, then stateful connectors
+
+  /// Size of y = [q, q̇, z].
+  int state_size() const { return 2 * dof_count + first_order_count; }
 };
 
-/// Assign state indices (from each body's free DOFs) and fill dof_* arrays. Call after filling
-/// bodies; throws std::invalid_argument for a body with a free DOF and no inertia.
+/// Assign state indices (from each body's free DOFs and each stateful connector's states), fill
+/// the dof_* arrays and the state blocks. Call after filling bodies and connectors; throws
+/// std::invalid_argument for a body with a free DOF and no inertia.
 void finalise(System& system);
+
+/// "owner.name" of state i of y (0 ≤ i < state_size()): "shaft.x", "shaft.velocity.x",
+/// "support.stroke.z".
+std::string state_label(const System& system, int index);
 
 /// Scratch for one run.
 struct SystemData {
@@ -166,6 +223,8 @@ struct SystemData {
   std::vector<std::vector<double>> clearance_rate;          ///< de/dt per contact (contact damping)
   std::vector<double> gap_force;                            ///< force of each gap at the last rhs
   std::vector<std::array<double, kDofCount>> spring_force;  ///< on body B, per spring, last rhs
+  std::vector<std::array<double, kDofCount>> maxwell_force;  ///< on body B, per Maxwell, last rhs
+  std::vector<double> first_order_rate;                      ///< ż (m) at the last rhs
   long long rhs_evaluations = 0;
 };
 
@@ -179,12 +238,22 @@ void body_motion(const System& system, int body, double t, const double* q, cons
 /// Cage angle θ_c = ½[θ_i (1 − γ) + θ_o (1 + γ)] of bearing connector `bearing` at time t [rad].
 double cage_angle(const System& system, int bearing, double t);
 
-/// Generalised forces (n) at time t for positions q and velocities v into data.force.
-/// `include_time_loads` = false drops unbalance, table loads and the excitation (statics).
+/// Generalised forces (n) at time t for positions q, velocities v and first-order states z (m)
+/// into data.force, and ż into data.first_order_rate. z = nullptr: every first-order state at
+/// its relaxed (quasi-static) value, ż = 0 (statics). `include_time_loads` = false drops
+/// unbalance, table loads and the excitation (statics).
+void generalised_forces(const System& system, SystemData& data, double t, const double* q,
+                        const double* v, const double* z, bool include_time_loads = true);
+
+/// Same with the first-order states relaxed (statics, stiffness).
 void generalised_forces(const System& system, SystemData& data, double t, const double* q,
                         const double* v, bool include_time_loads = true);
 
-/// ẏ = f(t, y) with y = [q, q̇] (2n). Adds gyroscopic terms when enabled. Returns false if a
+/// The relaxed (steady) first-order states z (m) at displacement q, base at rest: the values
+/// that statics uses and a run starting from equilibrium starts from.
+std::vector<double> relaxed_first_order_states(const System& system, const double* q);
+
+/// ẏ = f(t, y) with y = [q, q̇, z] (2n + m). Adds gyroscopic terms when enabled. Returns false if a
 /// non-finite value appears (the integrator then reports a recoverable/unrecoverable error).
 bool rhs(const System& system, SystemData& data, double t, const double* y, double* ydot);
 

@@ -33,7 +33,7 @@ struct Recorder {
 /// The channels of a system (the system must outlive the recorder: the monitors point into it).
 Recorder make_recorder(const model::System& system);
 
-/// Fill recorder.row for state y (2n) at time t (evaluates the right-hand side once).
+/// Fill recorder.row for state y (2n + m) at time t (evaluates the right-hand side once).
 void fill_row(const model::System& system, model::SystemData& data, Recorder& recorder, double t,
               const std::vector<double>& y);
 

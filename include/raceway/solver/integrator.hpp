@@ -48,7 +48,7 @@ struct Outcome {
   Statistics statistics;
 };
 
-/// Called at t0 and at every output time with the state y (2n). Return false to stop.
+/// Called at t0 and at every output time with the state y (2n + m). Return false to stop.
 using Observer = std::function<bool(double t, const std::vector<double>& y)>;
 
 /// Integrate from (t0, y0) over `duration`, calling `observe` every `output_interval`.
