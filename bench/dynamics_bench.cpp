@@ -30,11 +30,13 @@ io::Case thesis_case(int balls, const char* file = "thesis_5dof.toml") {
   return c;
 }
 
-// State [q, q̇] at the case's static equilibrium, at rest.
+// State [q, q̇, z] at the case's static equilibrium, at rest.
 std::vector<double> equilibrium_state(const io::Case& c, model::SystemData& data) {
   const auto eq = model::static_equilibrium(c.system, data);
-  std::vector<double> y(2 * static_cast<size_t>(c.system.dof_count), 0.0);
+  std::vector<double> y(static_cast<size_t>(c.system.state_size()), 0.0);
   std::copy(eq.displacement.begin(), eq.displacement.end(), y.begin());
+  std::copy(eq.first_order.begin(), eq.first_order.end(),
+            y.begin() + 2 * static_cast<long>(c.system.dof_count));
   return y;
 }
 
@@ -69,6 +71,18 @@ void BM_ThesisDefectsRhs(benchmark::State& state) {
   time_rhs(state, thesis_case(8, "thesis_5dof_defects.toml"));
 }
 BENCHMARK(BM_ThesisDefectsRhs);
+
+// The rail axle: a cylindrical roller bearing (sliced line contact) between axle and housing,
+// suspension and wheel–rail spring–dampers; healthy and with the outer-race pit.
+void BM_RailRhs(benchmark::State& state) {
+  time_rhs(state, io::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/rail_axle.toml"));
+}
+BENCHMARK(BM_RailRhs);
+
+void BM_RailPitRhs(benchmark::State& state) {
+  time_rhs(state, io::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/rail_axle_pit.toml"));
+}
+BENCHMARK(BM_RailPitRhs);
 
 void BM_ThesisSimulatedSecondsPerWallSecond(benchmark::State& state) {
   const int balls = static_cast<int>(state.range(0));
