@@ -47,13 +47,16 @@ file(GLOB_RECURSE RACEWAY_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/model/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/solver/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/config/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/signal/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/run/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/analysis/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sweep/*.cpp)
 add_library(raceway STATIC ${RACEWAY_LIBRARY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/catalogue_text.cpp)
 target_include_directories(raceway PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(raceway PRIVATE ${RACEWAY_WARNINGS})
-target_link_libraries(raceway PUBLIC tomlplusplus::tomlplusplus Eigen3::Eigen fmt::fmt)
+target_link_libraries(raceway PUBLIC tomlplusplus::tomlplusplus Eigen3::Eigen fmt::fmt
+                      nlohmann_json::nlohmann_json)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/hdf5.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/sundials.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/fftw3.cmake)

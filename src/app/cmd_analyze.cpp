@@ -22,7 +22,7 @@
 #include "raceway/signal/peaks.hpp"
 #include "raceway/signal/spectrum.hpp"
 #include "raceway/signal/statistics.hpp"
-#include "results_labelling.hpp"
+#include "raceway/analysis/results_labelling.hpp"
 
 namespace raceway::app {
 namespace {

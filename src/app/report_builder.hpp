@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "report_data.hpp"
+#include "raceway/analysis/report_data.hpp"
 
 namespace CLI {
 class App;

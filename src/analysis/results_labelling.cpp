@@ -1,4 +1,4 @@
-#include "results_labelling.hpp"
+#include "raceway/analysis/results_labelling.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>

@@ -1,4 +1,4 @@
-#include "report_data.hpp"
+#include "raceway/analysis/report_data.hpp"
 
 #include <fmt/core.h>
 #include <toml++/toml.h>
@@ -18,7 +18,7 @@
 #include "raceway/signal/peaks.hpp"
 #include "raceway/signal/spectrum.hpp"
 #include "raceway/signal/statistics.hpp"
-#include "results_labelling.hpp"
+#include "raceway/analysis/results_labelling.hpp"
 
 namespace raceway::app {
 namespace {
