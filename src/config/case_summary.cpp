@@ -1,0 +1,54 @@
+// Bearing connectors of a case text; see include/raceway/config/case_summary.hpp.
+#include "raceway/config/case_summary.hpp"
+
+#include <fmt/core.h>
+
+#include "raceway/core/error.hpp"
+#include "raceway/io/bearing_config.hpp"
+#include "raceway/io/table_reader.hpp"
+
+namespace raceway::config {
+
+std::vector<BearingConnectorSummary> bearing_connectors(const std::string& case_text,
+                                                        const std::string& origin) {
+  const toml::table root_table = io::parse_toml_text(case_text, origin);
+  io::TableReader root(root_table, origin, "");
+  std::vector<BearingConnectorSummary> out;
+  for (io::TableReader& connector : root.table_list("connector")) {
+    // Only the keys this summary needs are read; the rest is the case reader's to check.
+    try {
+      if (connector.optional_string("type") != "bearing") continue;
+    } catch (const InputError&) {
+      continue;  // a type that is no string is no bearing
+    }
+    BearingConnectorSummary summary;
+    // The default name is the one the case reader gives (io/case_config.cpp), so that it matches
+    // the run's channel names (<name>.max_element_load, …).
+    summary.name = fmt::format("bearing_{}", out.size() + 1);
+    try {
+      if (const auto name = connector.optional_string("name")) summary.name = *name;
+      const auto between = connector.optional_string_list("between");
+      if (!between || between->size() != 2) {
+        connector.fail("between",
+                       between ? "needs exactly two body names" : "required key is missing",
+                       "between = [\"inner-ring body\", \"outer-ring body\"]");
+      }
+      summary.inner_body = (*between)[0];
+      summary.outer_body = (*between)[1];
+      auto bearing_table = connector.table("bearing");
+      if (!bearing_table) {
+        connector.fail(
+            "bearing", "a bearing connector needs a [connector.bearing] table",
+            "a table with catalogue = \"NAME\" or type, elements, element_diameter, ...");
+      }
+      // As the case reader does: the connector's own table and the built-in catalogue.
+      summary.bearing = io::read_bearing(*bearing_table, io::Catalogue::builtin());
+    } catch (const std::exception& error) {  // InputError, or a geometry the model rejects
+      summary.error = error.what();
+    }
+    out.push_back(std::move(summary));
+  }
+  return out;
+}
+
+}  // namespace raceway::config
