@@ -63,7 +63,7 @@ def main():
     freq = json.loads(subprocess.run(
         [args.raceway, "freq", "F-803419.ZL", "--speed", "94.2 rad/s", "--json"],
         check=True, capture_output=True, text=True).stdout)
-    bpfo = freq["bpfo_hz"]
+    bpfo = freq["fault_frequencies"]["outer"]  # BPFO [Hz]
     print(f"BPFO = {bpfo:.2f} Hz, 2xBPFO = {2 * bpfo:.2f} Hz (shaft 94.2 rad/s)")
     table = []
     with tempfile.TemporaryDirectory() as work:

@@ -27,6 +27,12 @@ import numpy as np
 
 STATUS_NAMES = {0: "not run", 1: "ok", 2: "failed"}
 
+# Fault-family label values: the vocabulary of `raceway analyze`, `raceway freq` and the report
+# data (docs/analysis.md). Datasets written before it called the element family "ball"; a label
+# column made only of these words is read with the new spelling (d["label_renames"] says which).
+FAULT_LABELS = {"healthy", "inner", "outer", "element", "cage", "shaft"}
+OLD_FAULT_LABELS = {"ball": "element"}
+
 
 def _text(value):
     """An HDF5 string attribute or element as str (h5py gives bytes for fixed-length strings)."""
@@ -71,6 +77,16 @@ def _group(h5, name, out, signals=True):
     out[name] = arrays
 
 
+def _fault_labels_renamed(values):
+    """The column with old fault-family spellings replaced, or None when it is no fault-family
+    column (some value outside FAULT_LABELS and OLD_FAULT_LABELS) or has no old spelling."""
+    distinct = set(str(v) for v in values)
+    vocabulary = FAULT_LABELS | OLD_FAULT_LABELS.keys()
+    if not distinct & OLD_FAULT_LABELS.keys() or not distinct <= vocabulary:
+        return None
+    return np.array([OLD_FAULT_LABELS.get(str(v), v) for v in values], dtype=object)
+
+
 def load(path, signals=True):
     """Read a dataset file into a dict.
 
@@ -79,14 +95,23 @@ def load(path, signals=True):
     "outputs", "signals" (each a dict name -> numpy array, one entry per case along axis 0),
     "status", "message", "wall_seconds", "case_text" (per case, from /cases), "units"
     ("parameters/<key>" or "outputs/<name>" or "signals/<name>" -> unit string), "descriptions",
-    "sample_rates" (signal name -> Hz). With signals=False the signals are not read into memory:
-    "signals" then holds the open h5py datasets and "file" the open h5py.File (close it yourself).
+    "sample_rates" (signal name -> Hz), "label_renames" (label column -> {old: new} for
+    fault-family labels read with today's spelling, e.g. "ball" -> "element"). With signals=False
+    the signals are not read into memory: "signals" then holds the open h5py datasets and "file"
+    the open h5py.File (close it yourself).
     """
     h5 = h5py.File(path, "r")
     try:
         out = {"attrs": _attrs(h5), "units": {}, "descriptions": {}, "sample_rates": {}}
         for name in ("parameters", "labels", "outputs", "signals"):
             _group(h5, name, out, signals=signals)
+        out["label_renames"] = {}
+        for name, values in out["labels"].items():
+            renamed = _fault_labels_renamed(values)
+            if renamed is not None:
+                old = sorted(set(str(v) for v in values) & OLD_FAULT_LABELS.keys())
+                out["label_renames"][name] = {k: OLD_FAULT_LABELS[k] for k in old}
+                out["labels"][name] = renamed
         cases = h5["cases"] if "cases" in h5 else {}
         for name in ("status", "message", "wall_seconds", "case_text"):
             out[name] = _read(cases[name]) if name in cases else None
@@ -160,6 +185,10 @@ def summary(d, out=sys.stdout):
             elif group == "labels":
                 names, freq = np.unique(np.asarray(values, dtype=str), return_counts=True)
                 text = ", ".join(f"{k} x{c}" for k, c in zip(names, freq))
+                renames = d.get("label_renames", {}).get(key)
+                if renames:
+                    text += " (read from the old spelling " + ", ".join(
+                        f"{old} -> {new}" for old, new in renames.items()) + ")"
             else:
                 text = _describe_values(values, unit)
             print(f"  {key}: {text}", file=out)

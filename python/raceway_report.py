@@ -29,13 +29,17 @@ import numpy as np  # noqa: E402
 # SI prefixes for axis units: values are shown in the prefix that puts the largest magnitude in
 # [1, 1000), so a 5 um orbit reads "5 um", not "5e-06 m".
 PREFIXES = {-4: "p", -3: "n", -2: "\u00b5", -1: "m", 0: "", 1: "k", 2: "M", 3: "G"}
+# One colour per fault family, by the family's machine name (docs/analysis.md).
 FAMILY_COLOURS = {
-    "f_shaft": "tab:gray",
-    "FTF": "tab:brown",
-    "BPFO": "tab:red",
-    "BPFI": "tab:green",
-    "2xBSF": "tab:purple",
+    "shaft": "tab:gray",
+    "cage": "tab:brown",
+    "outer": "tab:red",
+    "inner": "tab:green",
+    "element": "tab:purple",
 }
+# A report.json written before the markers carried "family" names them by their label only.
+FAMILY_OF_LABEL = {"f_shaft": "shaft", "FTF": "cage", "BPFO": "outer", "BPFI": "inner",
+                   "2xBSF": "element"}
 
 
 def scale(unit, *arrays):
@@ -103,7 +107,8 @@ def draw_time(fig_data, args):
 def draw_families(ax, families):
     """Dashed lines at each fault family's harmonics, one legend entry per family."""
     for family in families or []:
-        colour = FAMILY_COLOURS.get(family["name"], "k")
+        name = family.get("family") or FAMILY_OF_LABEL.get(family["name"])
+        colour = FAMILY_COLOURS.get(name, "k")
         for n, f in enumerate(family["lines"]):
             ax.axvline(
                 f,

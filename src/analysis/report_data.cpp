@@ -1,31 +1,26 @@
+// Report data: see include/raceway/analysis/report_data.hpp. One function per figure; the
+// helpers below reduce data for plotting.
 #include "raceway/analysis/report_data.hpp"
 
 #include <fmt/core.h>
-#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <optional>
 #include <stdexcept>
 
+#include "raceway/analysis/fault_families.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/io/bearing_config.hpp"
-#include "raceway/io/results_file.hpp"
-#include "raceway/io/table_reader.hpp"
 #include "raceway/kinematics/frequencies.hpp"
 #include "raceway/signal/envelope.hpp"
-#include "raceway/signal/peaks.hpp"
 #include "raceway/signal/spectrum.hpp"
 #include "raceway/signal/statistics.hpp"
-#include "raceway/analysis/results_labelling.hpp"
 
-namespace raceway::app {
+namespace raceway::analysis {
 namespace {
 
 using nlohmann::json;
 
-const SourceLocation command_line{"<command line>", 0};
 constexpr const char* kCurveHeader = "load [N],deflection [m],tangent_stiffness [N/m],transition";
 constexpr double kTwoPi = 6.283185307179586;
 
@@ -38,6 +33,8 @@ constexpr std::size_t kOrbitPoints = 20000;
 constexpr std::size_t kElementTimeBins = 600;
 constexpr std::size_t kHistogramBins = 50;
 constexpr std::size_t kLabelledPeaks = 10;
+
+const char* const kTranslations[] = {"x", "y", "z"};
 
 // Samples [0, n) of t and v, min/max decimated to at most 2 * kTimeBuckets points.
 json decimate_minmax(const std::vector<double>& t, const std::vector<double>& v, std::size_t n) {
@@ -86,52 +83,412 @@ json decimate_spectrum(const signal::Spectrum& s, double lo, double hi) {
   return {{"f", f}, {"a", a}};
 }
 
+// Peaks as the plotting script reads them: f, a, the human label and the family's machine name.
 json peaks_json(const std::vector<signal::Peak>& peaks) {
   json out = json::array();
   for (const auto& p : peaks) {
-    out.push_back({{"f", p.frequency}, {"a", p.amplitude}, {"label", p.label}});
+    out.push_back({{"f", p.frequency},
+                   {"a", p.amplitude},
+                   {"label", p.label},
+                   {"family", signal::family_name(p.family)}});
   }
   return out;
 }
 
 // Marker lines of the fault families up to max_frequency: fundamentals and harmonics n = 1…5
 // (the sidebands are in the labels, they would crowd the plot as lines).
-json family_markers(const kinematics::DefectFrequencies& f, double shaft_hz, double max_frequency) {
-  const std::pair<const char*, double> families[] = {{"f_shaft", shaft_hz},
-                                                     {"FTF", f.ftf},
-                                                     {"BPFO", f.bpfo},
-                                                     {"BPFI", f.bpfi},
-                                                     {"2xBSF", f.element_defect}};
+json family_markers(const Labelling& labelling, double max_frequency) {
   json out = json::array();
-  for (const auto& [name, base] : families) {
+  for (const auto& fundamental : family_fundamentals(labelling.frequencies, labelling.shaft_hz)) {
+    const double base = fundamental.frequency;
     json lines = json::array();
     for (int n = 1; n <= 5 && base > 0.0 && n * base <= max_frequency; ++n) {
       lines.push_back(n * base);
     }
-    out.push_back({{"name", name}, {"frequency", base}, {"lines", lines}});
+    out.push_back({{"name", fundamental.label},
+                   {"family", signal::family_name(fundamental.family)},
+                   {"frequency", base},
+                   {"lines", lines}});
   }
   return out;
+}
+
+// The bearing and speed of the labels, and the families' fundamentals [Hz].
+json labels_json(const ReportLabels& labels) {
+  if (!labels.labelling) return nullptr;
+  const Labelling& l = *labels.labelling;
+  return {{"bearing", l.bearing.name},
+          {"connector", l.connector},
+          {"shaft_hz", l.shaft_hz},
+          {"speed_varies", l.speed_varies},
+          {"fault_frequencies", fault_frequencies_json(l.frequencies, l.shaft_hz)}};
+}
+
+// The range the fault families are read in: up to max(6·BPFI, 12·f_shaft), within `limit`.
+double family_range(const ReportLabels& labels, double limit) {
+  if (!labels.labelling) return limit;
+  const Labelling& l = *labels.labelling;
+  return std::min(limit, std::max(6.0 * l.frequencies.bpfi, 12.0 * l.shaft_hz));
 }
 
 std::string format_number(double v, const char* unit) {
   return fmt::format("{:.6g} {}", v, unit);
 }
 
+std::optional<std::size_t> find_channel(const io::ResultsData& data, const std::string& name) {
+  for (std::size_t c = 0; c < data.channels.size(); ++c) {
+    if (data.channels[c].name == name) return c;
+  }
+  return std::nullopt;
+}
+
+// Mean of the first n values.
+double channel_mean(const std::vector<double>& v, std::size_t n) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) sum += v[i];
+  return n > 0 ? sum / static_cast<double>(n) : 0.0;
+}
+
 // The recorded channels of rigid body B's DOF d are B.d, B.velocity.d, B.acceleration.d
 // (cmd_run.cpp); a base body records B.displacement.d instead, so B.d marks a rigid body.
-struct ChannelIndex {
-  const io::ResultsData& data;
-  std::optional<std::size_t> find(const std::string& name) const {
-    for (std::size_t c = 0; c < data.channels.size(); ++c) {
-      if (data.channels[c].name == name) return c;
+std::vector<std::string> rigid_bodies_of(const io::ResultsData& data) {
+  std::vector<std::string> bodies;
+  for (const auto& c : data.channels) {
+    for (const char* d : kTranslations) {
+      const std::string suffix = std::string(".velocity.") + d;
+      if (c.name.size() <= suffix.size() || !c.name.ends_with(suffix)) continue;
+      const std::string b = c.name.substr(0, c.name.size() - suffix.size());
+      if (find_channel(data, b + "." + d) &&
+          std::find(bodies.begin(), bodies.end(), b) == bodies.end()) {
+        bodies.push_back(b);
+      }
     }
-    return std::nullopt;
   }
-};
+  return bodies;
+}
 
-const char* const kTranslations[] = {"x", "y", "z"};
+// Per-element loads of one bearing (element × time, the largest in each of ≤ kElementTimeBins
+// time bins); null when the bearing recorded none.
+json element_loads(const ReportRecord& record, const std::string& bearing) {
+  const io::ResultsData& data = record.data;
+  const std::size_t n = record.samples;
+  std::vector<std::size_t> element_channels;
+  while (auto e = find_channel(
+             data, fmt::format("{}.element_{}.load", bearing, element_channels.size()))) {
+    element_channels.push_back(*e);
+  }
+  if (element_channels.empty()) return nullptr;
+  const std::size_t bins = std::min(n, kElementTimeBins);
+  std::vector<double> edges(bins + 1);
+  json loads = json::array();
+  for (std::size_t e : element_channels) {
+    std::vector<double> row(bins, 0.0);
+    for (std::size_t b = 0; b < bins; ++b) {
+      const std::size_t i0 = b * n / bins, i1 = std::max(i0 + 1, (b + 1) * n / bins);
+      double m = 0.0;
+      for (std::size_t i = i0; i < i1; ++i) {
+        if (std::isfinite(data.values[e][i])) m = std::max(m, data.values[e][i]);
+      }
+      row[b] = m;
+      edges[b] = data.time[i0];
+    }
+    loads.push_back(row);
+  }
+  edges[bins] = data.time[n - 1];
+  return {{"bearing", bearing}, {"time_edges", edges}, {"loads", loads}};
+}
 
-json results_metadata(const io::ResultsData& data, std::size_t n, double sample_rate) {
+}  // namespace
+
+bool is_curve_csv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string first;
+  if (!in || !std::getline(in, first)) return false;
+  if (!first.empty() && first.back() == '\r') first.pop_back();
+  return first == kCurveHeader;
+}
+
+ReportRecord report_record(const io::ResultsData& data, const ReportDataOptions& options) {
+  const std::string& path = data.path;
+  if (data.time.size() < 2) {
+    throw InputError({path, 0}, "time", std::to_string(data.time.size()) + " samples",
+                     "too few samples to report", "a results file with at least 2 samples");
+  }
+  ReportRecord record{.data = data, .rigid_bodies = rigid_bodies_of(data)};
+  const auto& rigid_bodies = record.rigid_bodies;
+  std::string& body = record.body;
+
+  // Analysis signal: --signal, else the first absolute acceleration of a rigid body (what an
+  // accelerometer on the machine would give, and what condition monitoring analyses).
+  std::optional<std::size_t> signal_channel;
+  if (!options.signal.empty()) {
+    data.signal(options.signal);  // InputError listing the channels when absent
+    signal_channel = find_channel(data, options.signal);
+    // A signal of a body (B.x, B.acceleration.y, …) also picks that body for the orbit.
+    for (const auto& b : rigid_bodies) {
+      if (options.signal.starts_with(b + ".") && b.size() > body.size()) body = b;
+    }
+  } else {
+    for (std::size_t c = 0; c < data.channels.size() && !signal_channel; ++c) {
+      for (const auto& b : rigid_bodies) {
+        for (const char* d : kTranslations) {
+          if (!signal_channel && data.channels[c].name == b + ".acceleration." + d) {
+            signal_channel = c;
+            body = b;
+          }
+        }
+      }
+    }
+    if (!signal_channel) {
+      throw InputError({path, 0}, "--signal", "", "no rigid-body acceleration recorded",
+                       "--signal NAME with one of the file's channels");
+    }
+  }
+  record.signal_channel = *signal_channel;
+  if (!options.body.empty()) {
+    if (std::find(rigid_bodies.begin(), rigid_bodies.end(), options.body) == rigid_bodies.end()) {
+      std::string known;
+      for (const auto& b : rigid_bodies) known += (known.empty() ? "" : ", ") + b;
+      throw InputError({path, 0}, "--body", "\"" + options.body + "\"",
+                       "no rigid body of that name is recorded",
+                       known.empty() ? "a file with a rigid body" : known);
+    }
+    body = options.body;
+  }
+  // A signal of no body (a bearing force) still gets the orbit of the first body.
+  if (body.empty() && !rigid_bodies.empty()) body = rigid_bodies.front();
+
+  // A diverged run ends in non-finite samples: analyse the finite prefix of what is plotted.
+  std::vector<std::size_t> used{record.signal_channel};
+  for (const char* d : kTranslations) {
+    if (body.empty()) break;
+    if (auto c = find_channel(data, body + "." + d)) used.push_back(*c);
+    if (auto c = find_channel(data, body + ".velocity." + d)) used.push_back(*c);
+  }
+  std::size_t n = data.time.size();
+  for (std::size_t c : used) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(data.values[c][i])) {
+        n = i;
+        break;
+      }
+    }
+  }
+  if (n < 2) {
+    throw ComputeError(fmt::format("{}: {} has fewer than 2 finite samples", path,
+                                   data.channels[record.signal_channel].name));
+  }
+  record.samples = n;
+  record.sample_rate = static_cast<double>(n - 1) / (data.time[n - 1] - data.time[0]);
+  if (const auto it = data.numeric_attributes.find("sample_rate");
+      it != data.numeric_attributes.end() && it->second > 0.0) {
+    record.sample_rate = it->second;
+  }
+  const auto& values = data.values[record.signal_channel];
+  record.signal.assign(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n));
+  return record;
+}
+
+ReportLabels report_labels(const ReportRecord& record) {
+  ReportLabels labels;
+  labels.labelling = find_labelling(record.data, record.samples, labels.note);
+  if (labels.labelling) {
+    labels.lines =
+        signal::fault_family_lines(labels.labelling->frequencies, labels.labelling->shaft_hz);
+  }
+  return labels;
+}
+
+json time_figure(const ReportRecord& record) {
+  const io::ResultsData& data = record.data;
+  const io::Channel& signal_info = data.channels[record.signal_channel];
+  const std::string& body = record.body;
+  json panels = json::array();
+  if (!body.empty()) {
+    json traces = json::array();
+    for (const char* d : kTranslations) {
+      if (auto c = find_channel(data, body + "." + d)) {
+        json trace = decimate_minmax(data.time, data.values[*c], record.samples);
+        trace["label"] = data.channels[*c].name;
+        // The static deflection (microns) would flatten the vibration (nanometres) to a line:
+        // displacements are drawn about their mean, which the legend gives.
+        trace["mean"] = channel_mean(data.values[*c], record.samples);
+        traces.push_back(trace);
+      }
+    }
+    if (!traces.empty()) {
+      panels.push_back(
+          {{"quantity", body + " displacement about the mean"}, {"unit", "m"}, {"traces", traces}});
+    }
+  }
+  json trace = decimate_minmax(data.time, data.values[record.signal_channel], record.samples);
+  trace["label"] = signal_info.name;
+  panels.push_back({{"quantity", signal_info.name},
+                    {"unit", signal_info.unit},
+                    {"traces", json::array({trace})}});
+  return {{"id", "time"},
+          {"type", "time"},
+          {"title", "Time signals" + (body.empty() ? "" : " of " + body)},
+          {"panels", panels}};
+}
+
+json spectrum_figure(const ReportRecord& record, const ReportLabels& labels) {
+  const io::Channel& signal_info = record.data.channels[record.signal_channel];
+  const double nyquist = 0.5 * record.sample_rate;
+  // Flat-top: the amplitudes read off the plot are right within 0.02 %.
+  const auto spectrum =
+      signal::amplitude_spectrum(record.signal, record.sample_rate, signal::Window::flattop);
+  // Flat-top main lobe is ±5 bins wide: start the peak search above the mean's leakage.
+  auto peaks = signal::find_peaks(
+      spectrum, {.max_peaks = kLabelledPeaks, .min_frequency = 6.0 * spectrum.resolution});
+  if (labels.labelling) signal::label_peaks(peaks, labels.lines);
+  const double zoom = family_range(labels, nyquist);
+  json figure = {{"id", "spectrum"},
+                 {"type", "spectrum"},
+                 {"title", "Amplitude spectrum of " + signal_info.name},
+                 {"signal", signal_info.name},
+                 {"unit", signal_info.unit},
+                 {"window", "flattop"},
+                 {"resolution", spectrum.resolution},
+                 {"full", decimate_spectrum(spectrum, 0.0, nyquist)},
+                 {"zoom", decimate_spectrum(spectrum, 0.0, zoom)},
+                 {"zoom_max", zoom},
+                 {"peaks", peaks_json(peaks)},
+                 {"labels", labels_json(labels)},
+                 {"labels_note", labels.note}};
+  if (labels.labelling) figure["families"] = family_markers(*labels.labelling, zoom);
+  return figure;
+}
+
+std::optional<json> envelope_figure(const ReportRecord& record, const ReportLabels& labels) {
+  // The fast kurtogram that picks the band needs 512 samples.
+  if (record.samples < 512) return std::nullopt;
+  const io::Channel& signal_info = record.data.channels[record.signal_channel];
+  const auto envelope = signal::envelope_spectrum(record.signal, record.sample_rate);
+  // Below 5 Hz is the envelope mean's leakage and drift; above the band width is nothing.
+  const double hi = envelope.band.width();
+  auto peaks = signal::find_peaks(
+      envelope.spectrum, {.max_peaks = kLabelledPeaks, .min_frequency = 5.0, .max_frequency = hi});
+  if (labels.labelling) signal::label_peaks(peaks, labels.lines);
+  const double shown = family_range(labels, hi);
+  json figure = {{"id", "envelope"},
+                 {"type", "envelope"},
+                 {"title", "Envelope spectrum of " + signal_info.name},
+                 {"signal", signal_info.name},
+                 {"unit", signal_info.unit},
+                 {"band",
+                  {{"low", envelope.band.low},
+                   {"high", envelope.band.high},
+                   {"spectral_kurtosis", envelope.band_kurtosis}}},
+                 {"resolution", envelope.spectrum.resolution},
+                 {"spectrum", decimate_spectrum(envelope.spectrum, 0.0, shown)},
+                 {"max_frequency", shown},
+                 {"peaks", peaks_json(peaks)},
+                 {"labels", labels_json(labels)},
+                 {"labels_note", labels.note}};
+  if (labels.labelling) figure["families"] = family_markers(*labels.labelling, shown);
+  return figure;
+}
+
+std::optional<json> orbit_figure(const ReportRecord& record) {
+  const io::ResultsData& data = record.data;
+  const std::string& body = record.body;
+  if (body.empty()) return std::nullopt;
+  const std::size_t n = record.samples;
+  const std::size_t stride = (n + kOrbitPoints - 1) / kOrbitPoints;
+  const auto strided = [&](std::size_t c) {
+    std::vector<double> out;
+    for (std::size_t i = 0; i < n; i += stride) out.push_back(data.values[c][i]);
+    return out;
+  };
+  const auto bx = find_channel(data, body + ".x");
+  const auto by = find_channel(data, body + ".y");
+  if (bx && by) {
+    return json{{"id", "orbit"},
+                {"type", "orbit"},
+                {"title", "Orbit of " + body},
+                {"x", {{"label", body + ".x"}, {"unit", "m"}, {"v", strided(*bx)}}},
+                {"y", {{"label", body + ".y"}, {"unit", "m"}, {"v", strided(*by)}}}};
+  }
+  // No x–y pair: the phase plane of the first translation with both channels.
+  for (const char* d : kTranslations) {
+    const auto q = find_channel(data, body + "." + d);
+    const auto v = find_channel(data, body + ".velocity." + d);
+    if (!q || !v) continue;
+    return json{{"id", "phase_plane"},
+                {"type", "orbit"},
+                {"title", fmt::format("Phase plane of {}.{}", body, d)},
+                {"x", {{"label", body + "." + d}, {"unit", "m"}, {"v", strided(*q)}}},
+                {"y", {{"label", body + ".velocity." + d}, {"unit", "m/s"}, {"v", strided(*v)}}}};
+  }
+  return std::nullopt;
+}
+
+std::optional<json> bearing_loads_figure(const ReportRecord& record) {
+  const io::ResultsData& data = record.data;
+  json bearings = json::array();
+  json elements = nullptr;
+  const std::string suffix = ".max_element_load";
+  for (std::size_t c = 0; c < data.channels.size(); ++c) {
+    const std::string& name = data.channels[c].name;
+    if (!name.ends_with(suffix) || name.size() == suffix.size()) continue;
+    const std::string bearing = name.substr(0, name.size() - suffix.size());
+    json trace = decimate_minmax(data.time, data.values[c], record.samples);
+    trace["label"] = bearing;
+    bearings.push_back(trace);
+    if (elements.is_null()) elements = element_loads(record, bearing);
+  }
+  if (bearings.empty()) return std::nullopt;
+  return json{{"id", "bearing_loads"},
+              {"type", "loads"},
+              {"title", "Bearing load distribution over time"},
+              {"bearings", bearings},
+              {"elements", elements}};
+}
+
+json histogram_figure(const ReportRecord& record) {
+  const io::Channel& signal_info = record.data.channels[record.signal_channel];
+  const auto s = signal::compute_statistics(record.signal);
+  const auto h = signal::histogram(record.signal, kHistogramBins);
+  std::vector<double> density(h.counts.size(), 0.0);
+  const double width = h.edges.back() - h.edges.front();
+  for (std::size_t b = 0; b < h.counts.size(); ++b) {
+    const double bin = h.edges[b + 1] - h.edges[b];
+    density[b] = bin > 0.0 ? static_cast<double>(h.counts[b]) / (s.count * bin) : 0.0;
+  }
+  // The Gaussian of the same mean and σ over ±4σ (and the whole histogram).
+  std::vector<double> gx, gy;
+  if (s.standard_deviation > 0.0) {
+    const double lo = std::min(h.edges.front(), s.mean - 4.0 * s.standard_deviation);
+    const double hi = std::max(h.edges.back(), s.mean + 4.0 * s.standard_deviation);
+    for (int i = 0; i <= 200; ++i) {
+      const double v = lo + (hi - lo) * i / 200.0;
+      const double z = (v - s.mean) / s.standard_deviation;
+      gx.push_back(v);
+      gy.push_back(std::exp(-0.5 * z * z) / (s.standard_deviation * std::sqrt(kTwoPi)));
+    }
+  }
+  return {{"id", "histogram"},
+          {"type", "histogram"},
+          {"title", "Histogram of " + signal_info.name},
+          {"signal", signal_info.name},
+          {"unit", signal_info.unit},
+          {"edges", h.edges},
+          {"density", density},
+          {"range", width},
+          {"gauss", {{"x", gx}, {"pdf", gy}}},
+          {"statistics",
+           {{"mean", s.mean},
+            {"standard_deviation", s.standard_deviation},
+            {"rms", s.rms},
+            {"crest_factor", s.crest_factor},
+            {"skewness", s.skewness},
+            {"kurtosis", s.kurtosis},
+            {"share_beyond_3_sigma", s.share_beyond_3_sigma}}}};
+}
+
+json results_metadata(const ReportRecord& record, const ReportLabels& labels) {
+  const io::ResultsData& data = record.data;
   const auto text = [&](const char* key) {
     const auto it = data.text_attributes.find(key);
     return it == data.text_attributes.end() ? std::string("—") : it->second;
@@ -153,10 +510,11 @@ json results_metadata(const io::ResultsData& data, std::size_t n, double sample_
   const double recorded = data.time.empty() ? 0.0 : data.time.back() - data.time.front();
   rows.push_back({"recorded", fmt::format("{:.6g} s, {} samples, {} channels", recorded,
                                           data.time.size(), data.channels.size())});
-  if (n < data.time.size()) {
-    rows.push_back({"analysed", fmt::format("first {} samples (the rest is not finite)", n)});
+  if (record.samples < data.time.size()) {
+    rows.push_back(
+        {"analysed", fmt::format("first {} samples (the rest is not finite)", record.samples)});
   }
-  rows.push_back({"sample rate", format_number(sample_rate, "Hz")});
+  rows.push_back({"sample rate", format_number(record.sample_rate, "Hz")});
   if (const auto it = data.text_attributes.find("excitation");
       it != data.text_attributes.end() && it->second != "none") {
     rows.push_back({"excitation", it->second});
@@ -167,370 +525,38 @@ json results_metadata(const io::ResultsData& data, std::size_t n, double sample_
   if (const auto wall = number("wall_time")) {
     rows.push_back({"wall time", format_number(*wall, "s")});
   }
+  const io::Channel& signal_info = data.channels[record.signal_channel];
+  rows.push_back({"analysed signal", signal_info.name + " [" + signal_info.unit + "]"});
+  if (const auto& l = labels.labelling) {
+    rows.push_back(
+        {"fault-family labels",
+         fmt::format("{} ({}) at {:.6g} Hz shaft speed{}", l->bearing.name, l->connector,
+                     l->shaft_hz, l->speed_varies ? " (median of a varying speed)" : "")});
+  } else {
+    rows.push_back({"fault-family labels", "none: " + labels.note});
+  }
   return rows;
-}
-
-}  // namespace
-
-bool is_curve_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string first;
-  if (!in || !std::getline(in, first)) return false;
-  if (!first.empty() && first.back() == '\r') first.pop_back();
-  return first == kCurveHeader;
 }
 
 json results_report_data(const std::string& path, const ReportDataOptions& options) {
   const io::ResultsData data = io::read_results(path);
-  const ChannelIndex index{data};
-  if (data.time.size() < 2) {
-    throw InputError({path, 0}, "time", std::to_string(data.time.size()) + " samples",
-                     "too few samples to report", "a results file with at least 2 samples");
-  }
-
-  // Rigid bodies, in file order: B with channels B.d and B.velocity.d for some DOF d.
-  std::vector<std::string> rigid_bodies;
-  for (const auto& c : data.channels) {
-    for (const char* d : kTranslations) {
-      const std::string suffix = std::string(".velocity.") + d;
-      if (c.name.size() <= suffix.size() || !c.name.ends_with(suffix)) continue;
-      const std::string b = c.name.substr(0, c.name.size() - suffix.size());
-      if (index.find(b + "." + d) &&
-          std::find(rigid_bodies.begin(), rigid_bodies.end(), b) == rigid_bodies.end()) {
-        rigid_bodies.push_back(b);
-      }
-    }
-  }
-
-  // Analysis signal: --signal, else the first absolute acceleration of a rigid body (what an
-  // accelerometer on the machine would give, and what condition monitoring analyses).
-  std::optional<std::size_t> signal_channel;
-  std::string body;
-  if (!options.signal.empty()) {
-    data.signal(options.signal);  // InputError listing the channels when absent
-    signal_channel = index.find(options.signal);
-    // A signal of a body (B.x, B.acceleration.y, …) also picks that body for the orbit.
-    for (const auto& b : rigid_bodies) {
-      if (options.signal.starts_with(b + ".") && b.size() > body.size()) body = b;
-    }
-  } else {
-    for (std::size_t c = 0; c < data.channels.size() && !signal_channel; ++c) {
-      for (const auto& b : rigid_bodies) {
-        for (const char* d : kTranslations) {
-          if (!signal_channel && data.channels[c].name == b + ".acceleration." + d) {
-            signal_channel = c;
-            body = b;
-          }
-        }
-      }
-    }
-    if (!signal_channel) {
-      throw InputError({path, 0}, "--signal", "", "no rigid-body acceleration recorded",
-                       "--signal NAME with one of the file's channels");
-    }
-  }
-  const io::Channel& signal_info = data.channels[*signal_channel];
-  if (!options.body.empty()) {
-    if (std::find(rigid_bodies.begin(), rigid_bodies.end(), options.body) == rigid_bodies.end()) {
-      std::string known;
-      for (const auto& b : rigid_bodies) known += (known.empty() ? "" : ", ") + b;
-      throw InputError({path, 0}, "--body", "\"" + options.body + "\"",
-                       "no rigid body of that name is recorded",
-                       known.empty() ? "a file with a rigid body" : known);
-    }
-    body = options.body;
-  }
-  // A signal of no body (a bearing force) still gets the orbit of the first body.
-  if (body.empty() && !rigid_bodies.empty()) body = rigid_bodies.front();
-
-  // A diverged run ends in non-finite samples: analyse the finite prefix of what is plotted.
-  std::vector<std::size_t> used{*signal_channel};
-  for (const char* d : kTranslations) {
-    if (body.empty()) break;
-    if (auto c = index.find(body + "." + d)) used.push_back(*c);
-    if (auto c = index.find(body + ".velocity." + d)) used.push_back(*c);
-  }
-  std::size_t n = data.time.size();
-  for (std::size_t c : used) {
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(data.values[c][i])) {
-        n = i;
-        break;
-      }
-    }
-  }
-  if (n < 2) {
-    throw ComputeError(
-        fmt::format("{}: {} has fewer than 2 finite samples", path, signal_info.name));
-  }
-  double sample_rate = static_cast<double>(n - 1) / (data.time[n - 1] - data.time[0]);
-  if (const auto it = data.numeric_attributes.find("sample_rate");
-      it != data.numeric_attributes.end() && it->second > 0.0) {
-    sample_rate = it->second;
-  }
-  const std::vector<double> x(
-      data.values[*signal_channel].begin(),
-      data.values[*signal_channel].begin() + static_cast<std::ptrdiff_t>(n));
-
+  const ReportRecord record = report_record(data, options);
+  const ReportLabels labels = report_labels(record);
   json figures = json::array();
-
-  // Time signals: the body's displacements, then the analysed signal.
-  {
-    json panels = json::array();
-    if (!body.empty()) {
-      json traces = json::array();
-      for (const char* d : kTranslations) {
-        if (auto c = index.find(body + "." + d)) {
-          json trace = decimate_minmax(data.time, data.values[*c], n);
-          trace["label"] = data.channels[*c].name;
-          // The static deflection (microns) would flatten the vibration (nanometres) to a line:
-          // displacements are drawn about their mean, which the legend gives.
-          trace["mean"] = channel_mean(data.values[*c], n);
-          traces.push_back(trace);
-        }
-      }
-      if (!traces.empty()) {
-        panels.push_back({{"quantity", body + " displacement about the mean"},
-                          {"unit", "m"},
-                          {"traces", traces}});
-      }
-    }
-    json trace = decimate_minmax(data.time, data.values[*signal_channel], n);
-    trace["label"] = signal_info.name;
-    panels.push_back({{"quantity", signal_info.name},
-                      {"unit", signal_info.unit},
-                      {"traces", json::array({trace})}});
-    figures.push_back({{"id", "time"},
-                       {"type", "time"},
-                       {"title", "Time signals" + (body.empty() ? "" : " of " + body)},
-                       {"panels", panels}});
+  figures.push_back(time_figure(record));
+  figures.push_back(spectrum_figure(record, labels));
+  for (auto figure :
+       {envelope_figure(record, labels), orbit_figure(record), bearing_loads_figure(record)}) {
+    if (figure) figures.push_back(std::move(*figure));
   }
-
-  // Labels.
-  std::string labels_note;
-  const auto labelling = find_labelling(data, n, labels_note);
-  json labels_json = nullptr;
-  std::vector<signal::FamilyLine> family_lines;
-  if (labelling) {
-    family_lines = signal::fault_family_lines(labelling->frequencies, labelling->shaft_hz);
-    const auto& f = labelling->frequencies;
-    labels_json = {{"bearing", labelling->bearing.name},
-                   {"connector", labelling->connector},
-                   {"shaft_hz", labelling->shaft_hz},
-                   {"speed_varies", labelling->speed_varies},
-                   {"fault_frequencies",
-                    {{"f_shaft", labelling->shaft_hz},
-                     {"ftf", f.ftf},
-                     {"bpfo", f.bpfo},
-                     {"bpfi", f.bpfi},
-                     {"bsf", f.bsf},
-                     {"element_defect", f.element_defect}}}};
-  }
-
-  // Amplitude spectrum (flat-top: the amplitudes read off the plot are right within 0.02 %).
-  const double nyquist = 0.5 * sample_rate;
-  {
-    const auto spectrum = signal::amplitude_spectrum(x, sample_rate, signal::Window::flattop);
-    // Flat-top main lobe is ±5 bins wide: start the peak search above the mean's leakage.
-    auto peaks = signal::find_peaks(
-        spectrum, {.max_peaks = kLabelledPeaks, .min_frequency = 6.0 * spectrum.resolution});
-    double zoom = nyquist;
-    if (labelling) {
-      signal::label_peaks(peaks, family_lines);
-      zoom = std::min(nyquist,
-                      std::max(6.0 * labelling->frequencies.bpfi, 12.0 * labelling->shaft_hz));
-    }
-    json figure = {{"id", "spectrum"},
-                   {"type", "spectrum"},
-                   {"title", "Amplitude spectrum of " + signal_info.name},
-                   {"signal", signal_info.name},
-                   {"unit", signal_info.unit},
-                   {"window", "flattop"},
-                   {"resolution", spectrum.resolution},
-                   {"full", decimate_spectrum(spectrum, 0.0, nyquist)},
-                   {"zoom", decimate_spectrum(spectrum, 0.0, zoom)},
-                   {"zoom_max", zoom},
-                   {"peaks", peaks_json(peaks)},
-                   {"labels", labels_json},
-                   {"labels_note", labels_note}};
-    if (labelling) {
-      figure["families"] = family_markers(labelling->frequencies, labelling->shaft_hz, zoom);
-    }
-    figures.push_back(figure);
-  }
-
-  // Envelope spectrum, band by the fast kurtogram (needs 512 samples).
-  if (n >= 512) {
-    const auto envelope = signal::envelope_spectrum(x, sample_rate);
-    // Below 5 Hz is the envelope mean's leakage and drift; above the band width is nothing.
-    const double hi = envelope.band.width();
-    auto peaks = signal::find_peaks(
-        envelope.spectrum,
-        {.max_peaks = kLabelledPeaks, .min_frequency = 5.0, .max_frequency = hi});
-    double shown = hi;
-    if (labelling) {
-      signal::label_peaks(peaks, family_lines);
-      shown = std::min(hi, std::max(6.0 * labelling->frequencies.bpfi, 12.0 * labelling->shaft_hz));
-    }
-    json figure = {{"id", "envelope"},
-                   {"type", "envelope"},
-                   {"title", "Envelope spectrum of " + signal_info.name},
-                   {"signal", signal_info.name},
-                   {"unit", signal_info.unit},
-                   {"band",
-                    {{"low", envelope.band.low},
-                     {"high", envelope.band.high},
-                     {"spectral_kurtosis", envelope.band_kurtosis}}},
-                   {"resolution", envelope.spectrum.resolution},
-                   {"spectrum", decimate_spectrum(envelope.spectrum, 0.0, shown)},
-                   {"max_frequency", shown},
-                   {"peaks", peaks_json(peaks)},
-                   {"labels", labels_json},
-                   {"labels_note", labels_note}};
-    if (labelling) {
-      figure["families"] = family_markers(labelling->frequencies, labelling->shaft_hz, shown);
-    }
-    figures.push_back(figure);
-  }
-
-  // Orbit (x against y) of the body, or the phase plane of its first DOF.
-  if (!body.empty()) {
-    const auto bx = index.find(body + ".x");
-    const auto by = index.find(body + ".y");
-    const std::size_t stride = (n + kOrbitPoints - 1) / kOrbitPoints;
-    const auto strided = [&](std::size_t c) {
-      std::vector<double> out;
-      for (std::size_t i = 0; i < n; i += stride) out.push_back(data.values[c][i]);
-      return out;
-    };
-    if (bx && by) {
-      figures.push_back({{"id", "orbit"},
-                         {"type", "orbit"},
-                         {"title", "Orbit of " + body},
-                         {"x", {{"label", body + ".x"}, {"unit", "m"}, {"v", strided(*bx)}}},
-                         {"y", {{"label", body + ".y"}, {"unit", "m"}, {"v", strided(*by)}}}});
-    } else {
-      for (const char* d : kTranslations) {
-        const auto q = index.find(body + "." + d);
-        const auto v = index.find(body + ".velocity." + d);
-        if (!q || !v) continue;
-        figures.push_back(
-            {{"id", "phase_plane"},
-             {"type", "orbit"},
-             {"title", fmt::format("Phase plane of {}.{}", body, d)},
-             {"x", {{"label", body + "." + d}, {"unit", "m"}, {"v", strided(*q)}}},
-             {"y", {{"label", body + ".velocity." + d}, {"unit", "m/s"}, {"v", strided(*v)}}}});
-        break;
-      }
-    }
-  }
-
-  // Bearing loads: largest element load of every bearing over time, and the per-element loads
-  // (element × time, largest in each time bin) of the first bearing that recorded them.
-  {
-    json bearings = json::array();
-    json elements = nullptr;
-    const std::string suffix = ".max_element_load";
-    for (std::size_t c = 0; c < data.channels.size(); ++c) {
-      const std::string& name = data.channels[c].name;
-      if (!name.ends_with(suffix) || name.size() == suffix.size()) continue;
-      const std::string bearing = name.substr(0, name.size() - suffix.size());
-      json trace = decimate_minmax(data.time, data.values[c], n);
-      trace["label"] = bearing;
-      bearings.push_back(trace);
-      if (!elements.is_null()) continue;
-      std::vector<std::size_t> element_channels;
-      while (auto e =
-                 index.find(fmt::format("{}.element_{}.load", bearing, element_channels.size()))) {
-        element_channels.push_back(*e);
-      }
-      if (element_channels.empty()) continue;
-      const std::size_t bins = std::min(n, kElementTimeBins);
-      std::vector<double> edges(bins + 1);
-      json loads = json::array();
-      for (std::size_t e : element_channels) {
-        std::vector<double> row(bins, 0.0);
-        for (std::size_t b = 0; b < bins; ++b) {
-          const std::size_t i0 = b * n / bins, i1 = std::max(i0 + 1, (b + 1) * n / bins);
-          double m = 0.0;
-          for (std::size_t i = i0; i < i1; ++i) {
-            if (std::isfinite(data.values[e][i])) m = std::max(m, data.values[e][i]);
-          }
-          row[b] = m;
-          edges[b] = data.time[i0];
-        }
-        loads.push_back(row);
-      }
-      edges[bins] = data.time[n - 1];
-      elements = {{"bearing", bearing}, {"time_edges", edges}, {"loads", loads}};
-    }
-    if (!bearings.empty()) {
-      figures.push_back({{"id", "bearing_loads"},
-                         {"type", "loads"},
-                         {"title", "Bearing load distribution over time"},
-                         {"bearings", bearings},
-                         {"elements", elements}});
-    }
-  }
-
-  // Histogram (probability density) with the Gaussian of the same mean and σ.
-  {
-    const auto s = signal::compute_statistics(x);
-    const auto h = signal::histogram(x, kHistogramBins);
-    std::vector<double> density(h.counts.size(), 0.0);
-    const double width = h.edges.back() - h.edges.front();
-    for (std::size_t b = 0; b < h.counts.size(); ++b) {
-      const double bin = h.edges[b + 1] - h.edges[b];
-      density[b] = bin > 0.0 ? static_cast<double>(h.counts[b]) / (s.count * bin) : 0.0;
-    }
-    std::vector<double> gx, gy;
-    if (s.standard_deviation > 0.0) {
-      const double lo = std::min(h.edges.front(), s.mean - 4.0 * s.standard_deviation);
-      const double hi = std::max(h.edges.back(), s.mean + 4.0 * s.standard_deviation);
-      for (int i = 0; i <= 200; ++i) {
-        const double v = lo + (hi - lo) * i / 200.0;
-        const double z = (v - s.mean) / s.standard_deviation;
-        gx.push_back(v);
-        gy.push_back(std::exp(-0.5 * z * z) / (s.standard_deviation * std::sqrt(kTwoPi)));
-      }
-    }
-    figures.push_back({{"id", "histogram"},
-                       {"type", "histogram"},
-                       {"title", "Histogram of " + signal_info.name},
-                       {"signal", signal_info.name},
-                       {"unit", signal_info.unit},
-                       {"edges", h.edges},
-                       {"density", density},
-                       {"range", width},
-                       {"gauss", {{"x", gx}, {"pdf", gy}}},
-                       {"statistics",
-                        {{"mean", s.mean},
-                         {"standard_deviation", s.standard_deviation},
-                         {"rms", s.rms},
-                         {"crest_factor", s.crest_factor},
-                         {"skewness", s.skewness},
-                         {"kurtosis", s.kurtosis},
-                         {"share_beyond_3_sigma", s.share_beyond_3_sigma}}}});
-  }
-
-  json metadata = results_metadata(data, n, sample_rate);
-  metadata.push_back({"analysed signal", signal_info.name + " [" + signal_info.unit + "]"});
-  if (labelling) {
-    metadata.push_back(
-        {"fault-family labels",
-         fmt::format("{} ({}) at {:.6g} Hz shaft speed{}", labelling->bearing.name,
-                     labelling->connector, labelling->shaft_hz,
-                     labelling->speed_varies ? " (median of a varying speed)" : "")});
-  } else {
-    metadata.push_back({"fault-family labels", "none: " + labels_note});
-  }
+  figures.push_back(histogram_figure(record));
   const auto config_path = data.text_attributes.find("config_path");
   return {
       {"kind", "run"},
       {"title", "Raceway report: " +
                     (config_path != data.text_attributes.end() ? config_path->second : data.path)},
       {"source", data.path},
-      {"metadata", metadata},
+      {"metadata", results_metadata(record, labels)},
       {"figures", figures}};
 }
 
@@ -611,4 +637,4 @@ json curve_report_data(const std::string& path) {
           {"figures", json::array({figure})}};
 }
 
-}  // namespace raceway::app
+}  // namespace raceway::analysis

@@ -1,23 +1,28 @@
+// Labelling from a results file; see include/raceway/analysis/results_labelling.hpp.
 #include "raceway/analysis/results_labelling.hpp"
 
 #include <fmt/format.h>
-#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/case_summary.hpp"
+#include "raceway/core/error.hpp"
 
-namespace raceway::app {
+namespace raceway::analysis {
 namespace {
-constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
-}  // namespace
 
-double channel_mean(const std::vector<double>& v, std::size_t n) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i) sum += v[i];
-  return n > 0 ? sum / static_cast<double>(n) : 0.0;
+constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+
+const std::vector<double>* find_channel(const io::ResultsData& data, const std::string& name) {
+  for (std::size_t c = 0; c < data.channels.size(); ++c) {
+    if (data.channels[c].name == name) return &data.values[c];
+  }
+  return nullptr;
 }
+
+}  // namespace
 
 std::optional<Labelling> find_labelling(const io::ResultsData& data, std::size_t n,
                                         std::string& why_not) {
@@ -28,52 +33,26 @@ std::optional<Labelling> find_labelling(const io::ResultsData& data, std::size_t
   }
   const auto path_it = data.text_attributes.find("config_path");
   const std::string origin = path_it != data.text_attributes.end() ? path_it->second : data.path;
-  toml::table root;
+  std::vector<config::BearingConnectorSummary> connectors;
   try {
-    root = toml::parse(text->second, origin);
-  } catch (const toml::parse_error& error) {
-    why_not = fmt::format("the stored configuration does not parse: {}", error.description());
+    connectors = config::bearing_connectors(text->second, origin);
+  } catch (const InputError& error) {
+    why_not = fmt::format("the stored configuration cannot be read: {}", error.what());
     return std::nullopt;
   }
-  const auto find_channel = [&](const std::string& name) -> const std::vector<double>* {
-    for (std::size_t c = 0; c < data.channels.size(); ++c) {
-      if (data.channels[c].name == name) return &data.values[c];
-    }
-    return nullptr;
-  };
-  const toml::array* connectors = root["connector"].as_array();
-  if (connectors == nullptr) {
-    why_not = "the configuration has no [[connector]]";
+  if (connectors.empty()) {
+    why_not = "the configuration has no [[connector]] of type \"bearing\"";
     return std::nullopt;
   }
   std::string reason = "no bearing connector with a spinning body";
-  for (const auto& node : *connectors) {
-    const toml::table* c = node.as_table();
-    if (c == nullptr || c->get_as<std::string>("type") == nullptr ||
-        **c->get_as<std::string>("type") != "bearing") {
-      continue;
-    }
-    const toml::table* bearing_table = c->get_as<toml::table>("bearing");
-    const toml::array* between = c->get_as<toml::array>("between");
-    if (bearing_table == nullptr || between == nullptr || between->size() != 2) continue;
-    const auto inner = between->get_as<std::string>(0);
-    const auto outer = between->get_as<std::string>(1);
-    if (inner == nullptr || outer == nullptr) continue;
-    const auto* inner_speed = find_channel(**inner + ".speed");
-    const auto* outer_speed = find_channel(**outer + ".speed");
+  for (const auto& c : connectors) {
+    const auto* inner_speed =
+        c.inner_body.empty() ? nullptr : find_channel(data, c.inner_body + ".speed");
+    const auto* outer_speed =
+        c.outer_body.empty() ? nullptr : find_channel(data, c.outer_body + ".speed");
     if (inner_speed == nullptr && outer_speed == nullptr) continue;
-    Labelling l;
-    try {
-      io::TableReader reader(*bearing_table, origin, "connector.bearing");
-      std::optional<io::TableReader> material;
-      if (const toml::table* m = root.get_as<toml::table>("material")) {
-        material.emplace(*m, origin, "material");
-      }
-      l.bearing =
-          io::read_bearing(reader, io::Catalogue::builtin(), material ? &*material : nullptr);
-    } catch (const std::exception& error) {
-      reason =
-          fmt::format("the bearing of the stored configuration cannot be read: {}", error.what());
+    if (!c.bearing) {
+      reason = fmt::format("the bearing of the stored configuration cannot be read: {}", c.error);
       continue;
     }
     const auto* speed = inner_speed != nullptr ? inner_speed : outer_speed;
@@ -86,9 +65,11 @@ std::optional<Labelling> find_labelling(const io::ResultsData& data, std::size_t
       reason = "the bearing's rings do not turn";
       continue;
     }
+    Labelling l;
+    l.bearing = *c.bearing;
     const auto [lo, hi] = std::minmax_element(speed->begin(), speed->begin() + n);
     l.speed_varies = (*hi - *lo) > 1e-3 * std::abs(hz * kTwoPi);
-    if (const auto* name = c->get_as<std::string>("name")) l.connector = **name;
+    l.connector = c.name;
     l.shaft_hz = std::abs(hz);
     l.frequencies = inner_speed != nullptr ? kinematics::defect_frequencies(l.bearing, hz)
                                            : kinematics::defect_frequencies(l.bearing, 0.0, hz);
@@ -98,4 +79,4 @@ std::optional<Labelling> find_labelling(const io::ResultsData& data, std::size_t
   return std::nullopt;
 }
 
-}  // namespace raceway::app
+}  // namespace raceway::analysis

@@ -4,6 +4,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "raceway/analysis/fault_families.hpp"
 #include "raceway/io/bearing_config.hpp"
 #include "raceway/kinematics/frequencies.hpp"
 
@@ -52,22 +53,15 @@ void add_freq_command(CLI::App& app) {
     const auto f = kinematics::defect_frequencies_at(bearing, angle, inner_hz, outer_hz);
     const double relative = std::abs(inner_hz - outer_hz);
     if (o.json) {
+      // Families by their machine names (analysis/fault_families.hpp), in Hz and in orders of
+      // the relative ring speed.
       print_json({{"bearing", bearing.name},
                   {"contact_angle", angle},
                   {"inner_ring_hz", f.inner_ring},
                   {"outer_ring_hz", f.outer_ring},
                   {"cage_hz", f.cage},
-                  {"ftf_hz", f.ftf},
-                  {"bpfo_hz", f.bpfo},
-                  {"bpfi_hz", f.bpfi},
-                  {"bsf_hz", f.bsf},
-                  {"element_defect_hz", f.element_defect},
-                  {"orders",
-                   {{"ftf", f.ftf / relative},
-                    {"bpfo", f.bpfo / relative},
-                    {"bpfi", f.bpfi / relative},
-                    {"bsf", f.bsf / relative},
-                    {"element_defect", f.element_defect / relative}}}});
+                  {"fault_frequencies", analysis::fault_frequencies_json(f, relative)},
+                  {"orders", analysis::fault_frequencies_json(f, relative, relative)}});
       return;
     }
     fmt::print("{}: Z = {}, contact angle {:.2f}°, inner ring {:.4f} Hz, outer ring {:.4f} Hz\n",

@@ -1,6 +1,6 @@
 // `raceway report RESULTS -o DIR [--signal NAME] [--body NAME] [--size WxH] [--dpi N] [--json]`:
 // figures (PNG + SVG) and an index.html of a run's results or of a `raceway curve` CSV
-// (docs/report.md). The numbers come from report_data.cpp, the drawing from
+// (docs/report.md). The numbers come from analysis/report_data.cpp, the drawing from
 // python/raceway_report.py.
 #include <fmt/core.h>
 

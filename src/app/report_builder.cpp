@@ -344,8 +344,9 @@ ReportResult write_report(const std::string& input, const std::string& directory
   const Size size = parse_size(options.size);
   if (is_sweep_dataset(input))
     return write_sweep_report(input, normalised_target(directory), size, options);
-  const nlohmann::json data =
-      is_curve_csv(input) ? curve_report_data(input) : results_report_data(input, options.data);
+  const nlohmann::json data = analysis::is_curve_csv(input)
+                                  ? analysis::curve_report_data(input)
+                                  : analysis::results_report_data(input, options.data);
 
   const fs::path target = normalised_target(directory);
   TemporaryDirectory built{make_sibling(target, ".tmp-")};

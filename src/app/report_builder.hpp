@@ -1,5 +1,6 @@
-// `raceway report` and `raceway run --report`: numbers from report_data.hpp → DIR/report.json →
-// python/raceway_report.py (matplotlib, Agg) → PNG + SVG figures and index.html (docs/report.md).
+// `raceway report` and `raceway run --report`: numbers from analysis/report_data.hpp →
+// DIR/report.json → python/raceway_report.py (matplotlib, Agg) → PNG + SVG figures and
+// index.html (docs/report.md).
 //
 // The plotting runs in /usr/bin/python3 (or $RACEWAY_PYTHON) rather than the first python3 on
 // PATH: Debian's python3-matplotlib is installed for the system interpreter only, and a virtual
@@ -18,7 +19,7 @@ class App;
 namespace raceway::app {
 
 struct ReportOptions {
-  ReportDataOptions data;
+  analysis::ReportDataOptions data;
   std::string size = "1000x600";  ///< PNG size in pixels, WIDTHxHEIGHT
   int dpi = 100;                  ///< PNG resolution; the figure is size/dpi inches
 };

@@ -8,6 +8,20 @@
 
 namespace raceway::signal {
 
+std::string_view family_name(LineFamily family) {
+  switch (family) {
+    case LineFamily::none: return "";
+    case LineFamily::shaft: return "shaft";
+    case LineFamily::cage: return "cage";
+    case LineFamily::outer: return "outer";
+    case LineFamily::inner: return "inner";
+    case LineFamily::element: return "element";
+    case LineFamily::natural: return "natural";
+    case LineFamily::wave_passage: return "wave_passage";
+  }
+  return "";
+}
+
 std::vector<Peak> find_peaks(const Spectrum& spectrum, const PeakOptions& options) {
   const auto& a = spectrum.value;
   const std::size_t n = a.size();
@@ -52,15 +66,23 @@ std::vector<FamilyLine> fault_family_lines(const kinematics::DefectFrequencies& 
     return n == 1 ? std::string(base) : fmt::format("{}x{}", n, base);
   };
   // Harmonics of the simple families first, so that an exact tie keeps the fundamental.
-  const std::pair<const char*, double> simple[] = {{"f_shaft", shaft_hz},
-                                                   {"FTF", frequencies.ftf},
-                                                   {"BPFO", frequencies.bpfo},
-                                                   {"BPFI", frequencies.bpfi}};
+  struct Simple {
+    const char* base;
+    double frequency;
+    LineFamily family;
+  };
+  const Simple simple[] = {{"f_shaft", shaft_hz, LineFamily::shaft},
+                           {"FTF", frequencies.ftf, LineFamily::cage},
+                           {"BPFO", frequencies.bpfo, LineFamily::outer},
+                           {"BPFI", frequencies.bpfi, LineFamily::inner}};
   for (int n = 1; n <= options.harmonics; ++n) {
-    for (const auto& [base, f] : simple) lines.push_back({name(n, base), n * f});
+    for (const auto& [base, f, family] : simple) {
+      lines.push_back({name(n, base), n * f, 0, family});
+    }
   }
+  // Odd BSF harmonics too belong to the element: a defect that strikes one race only.
   for (int n = 1; n <= 2 * options.harmonics; ++n) {
-    lines.push_back({name(n, "BSF"), n * frequencies.bsf});
+    lines.push_back({name(n, "BSF"), n * frequencies.bsf, 0, LineFamily::element});
   }
   // Sidebands: n·BPFI ± m·f_shaft; k·BSF ± m·FTF for even k (n·2BSF).
   for (int m = 1; m <= options.sideband_orders; ++m) {
@@ -68,11 +90,13 @@ std::vector<FamilyLine> fault_family_lines(const kinematics::DefectFrequencies& 
     const std::string cage = m == 1 ? "FTF" : fmt::format("{}xFTF", m);
     for (int n = 1; n <= options.harmonics; ++n) {
       const double bpfi = n * frequencies.bpfi;
-      lines.push_back({name(n, "BPFI") + "+" + shaft, bpfi + m * shaft_hz});
-      lines.push_back({name(n, "BPFI") + "-" + shaft, bpfi - m * shaft_hz});
+      lines.push_back({name(n, "BPFI") + "+" + shaft, bpfi + m * shaft_hz, 0, LineFamily::inner});
+      lines.push_back({name(n, "BPFI") + "-" + shaft, bpfi - m * shaft_hz, 0, LineFamily::inner});
       const double element = 2 * n * frequencies.bsf;
-      lines.push_back({name(2 * n, "BSF") + "+" + cage, element + m * frequencies.ftf});
-      lines.push_back({name(2 * n, "BSF") + "-" + cage, element - m * frequencies.ftf});
+      lines.push_back(
+          {name(2 * n, "BSF") + "+" + cage, element + m * frequencies.ftf, 0, LineFamily::element});
+      lines.push_back(
+          {name(2 * n, "BSF") + "-" + cage, element - m * frequencies.ftf, 0, LineFamily::element});
     }
   }
   std::erase_if(lines, [](const FamilyLine& line) { return !(line.frequency > 0.0); });
@@ -84,7 +108,7 @@ std::vector<FamilyLine> named_frequency_lines(const std::vector<NamedFrequency>&
   std::vector<FamilyLine> lines;
   for (const auto& f : frequencies) {
     if (f.frequency > 0.0 && std::isfinite(f.frequency))
-      lines.push_back({f.name, f.frequency, priority});
+      lines.push_back({f.name, f.frequency, priority, f.family});
   }
   return lines;
 }
@@ -93,8 +117,8 @@ std::string natural_frequency_name(int k) {
   return fmt::format("f_n{}", k);
 }
 
-std::string label_frequency(double frequency, const std::vector<FamilyLine>& lines,
-                            double relative_tolerance) {
+const FamilyLine* labelling_line(double frequency, const std::vector<FamilyLine>& lines,
+                                 double relative_tolerance) {
   const FamilyLine* best = nullptr;
   double best_distance = std::numeric_limits<double>::infinity();
   for (const auto& line : lines) {
@@ -108,12 +132,22 @@ std::string label_frequency(double frequency, const std::vector<FamilyLine>& lin
       best_distance = distance;
     }
   }
-  return best != nullptr ? best->label : std::string();
+  return best;
+}
+
+std::string label_frequency(double frequency, const std::vector<FamilyLine>& lines,
+                            double relative_tolerance) {
+  const FamilyLine* line = labelling_line(frequency, lines, relative_tolerance);
+  return line != nullptr ? line->label : std::string();
 }
 
 void label_peaks(std::vector<Peak>& peaks, const std::vector<FamilyLine>& lines,
                  double relative_tolerance) {
-  for (auto& peak : peaks) peak.label = label_frequency(peak.frequency, lines, relative_tolerance);
+  for (auto& peak : peaks) {
+    const FamilyLine* line = labelling_line(peak.frequency, lines, relative_tolerance);
+    peak.label = line != nullptr ? line->label : std::string();
+    peak.family = line != nullptr ? line->family : LineFamily::none;
+  }
 }
 
 void label_peaks(std::vector<Peak>& peaks, const std::vector<FamilyLine>& family_lines,

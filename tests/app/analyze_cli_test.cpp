@@ -67,6 +67,7 @@ TEST_F(AnalyzeCli, SpectrumPeaksStrongestFirst) {
   EXPECT_NEAR(j["peaks"][1]["frequency"].get<double>(), 310.25, 1.0);
   EXPECT_NEAR(j["peaks"][1]["amplitude"].get<double>(), 0.4, 0.005 * 0.4);
   EXPECT_EQ(j["peaks"][0]["label"], "");  // no bearing: no labels
+  EXPECT_EQ(j["peaks"][0]["family"], "");
 }
 
 // PSD integrates to the mean square 1.2²/2 + 0.4²/2 = 0.8 within 1 %; -o writes the CSV.
@@ -164,6 +165,8 @@ TEST(AnalyzeCliCwru, InnerRaceEnvelopeLabelledBpfi) {
   const double bpfi = 5.4152 * 1797.0 / 60.0;
   EXPECT_NEAR(j["peaks"][0]["frequency"].get<double>(), bpfi, 0.01 * bpfi);
   EXPECT_EQ(j["peaks"][0]["label"], "BPFI");
+  EXPECT_EQ(j["peaks"][0]["family"], "inner");
+  EXPECT_NEAR(j["fault_frequencies"]["inner"].get<double>(), bpfi, 1e-4 * 1797.0 / 60.0);
   // Explicit speed and band reproduce the line (band 2–4 kHz, the kurtogram's choice here).
   const auto given = json_of(run_cli("analyze '" + dir +
                                      "/IR007_0.mat' --signal X105_DE_time "

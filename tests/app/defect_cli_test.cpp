@@ -36,6 +36,10 @@ TEST(CliDefects, RailPitRunIsLabelledBpfo) {
   const auto envelope = nlohmann::json::parse(r.out);
   ASSERT_FALSE(envelope["peaks"].empty());
   EXPECT_EQ(envelope["peaks"][0]["label"], "BPFO") << envelope["peaks"][0].dump();
+  EXPECT_EQ(envelope["peaks"][0]["family"], "outer") << envelope["peaks"][0].dump();
+  // The label's line: within the 1 % tolerance of the outer family's fundamental.
+  const double bpfo = envelope["fault_frequencies"]["outer"].get<double>();
+  EXPECT_NEAR(envelope["peaks"][0]["frequency"].get<double>(), bpfo, 0.01 * bpfo);
   EXPECT_NEAR(envelope["peaks"][0]["frequency"].get<double>(), 80.54, 1.0);
 
   // Without --bearing the file's own configuration and speed label it the same (the median of

@@ -14,13 +14,18 @@ nlohmann::json json_of(const CliResult& r) {
   return nlohmann::json::parse(r.out);
 }
 
+// A fundamental of `raceway freq --json` by family (outer, inner, element, cage, shaft) or bsf.
+double hz(const nlohmann::json& freq, const char* family) {
+  return freq["fault_frequencies"][family].get<double>();
+}
+
 TEST(CliFreq, RailAxleBearingTable2) {
   const auto j = json_of(run_cli("freq F-803419.ZL --speed '15 Hz' --json"));
-  EXPECT_NEAR(j["bpfi_hz"].get<double>(), 99.4, 0.05);
-  EXPECT_NEAR(j["bpfo_hz"].get<double>(), 80.6, 0.05);
-  EXPECT_NEAR(j["ftf_hz"].get<double>(), 6.7, 0.05);
-  EXPECT_NEAR(j["bsf_hz"].get<double>(), 70.8, 0.05);
-  EXPECT_NEAR(j["element_defect_hz"].get<double>(), 2.0 * j["bsf_hz"].get<double>(), 1e-12);
+  EXPECT_NEAR(hz(j, "inner"), 99.4, 0.05);
+  EXPECT_NEAR(hz(j, "outer"), 80.6, 0.05);
+  EXPECT_NEAR(hz(j, "cage"), 6.7, 0.05);
+  EXPECT_NEAR(hz(j, "bsf"), 70.8, 0.05);
+  EXPECT_NEAR(hz(j, "element"), 2.0 * hz(j, "bsf"), 1e-12);
 }
 
 TEST(CliFreq, CwruAt1797RpmFromAFileAndCaseInsensitiveName) {
@@ -28,19 +33,19 @@ TEST(CliFreq, CwruAt1797RpmFromAFileAndCaseInsensitiveName) {
       json_of(run_cli("freq examples/bearing_6205.toml --speed '1797 rpm' --json"));
   const auto from_name = json_of(run_cli("freq 'skf 6205-2rs jem' --speed '1797 rpm' --json"));
   const double shaft = 1797.0 / 60.0;
-  EXPECT_NEAR(from_file["bpfi_hz"].get<double>() / shaft, 5.4152, 1e-4);
-  EXPECT_NEAR(from_file["bpfo_hz"].get<double>() / shaft, 3.5848, 1e-4);
-  EXPECT_NEAR(from_file["ftf_hz"].get<double>() / shaft, 0.3983, 1e-4);
-  EXPECT_NEAR(from_file["bsf_hz"].get<double>() / shaft, 2.357, 1e-3);
-  EXPECT_NEAR(from_name["bpfo_hz"].get<double>(), from_file["bpfo_hz"].get<double>(), 1e-9);
+  EXPECT_NEAR(hz(from_file, "inner") / shaft, 5.4152, 1e-4);
+  EXPECT_NEAR(hz(from_file, "outer") / shaft, 3.5848, 1e-4);
+  EXPECT_NEAR(hz(from_file, "cage") / shaft, 0.3983, 1e-4);
+  EXPECT_NEAR(hz(from_file, "bsf") / shaft, 2.357, 1e-3);
+  EXPECT_NEAR(hz(from_name, "outer"), hz(from_file, "outer"), 1e-9);
 }
 
 TEST(CliFreq, OuterRingSpeed) {
   // Same relative speed, outer ring turning the other way: BPFO/BPFI unchanged.
   const auto a = json_of(run_cli("freq F-803419.ZL --speed '20 Hz' --json"));
   const auto b = json_of(run_cli("freq F-803419.ZL --speed '10 Hz' --outer-speed '-10 Hz' --json"));
-  EXPECT_NEAR(a["bpfo_hz"].get<double>(), b["bpfo_hz"].get<double>(), 1e-9);
-  EXPECT_NEAR(a["bsf_hz"].get<double>(), b["bsf_hz"].get<double>(), 1e-9);
+  EXPECT_NEAR(hz(a, "outer"), hz(b, "outer"), 1e-9);
+  EXPECT_NEAR(hz(a, "bsf"), hz(b, "bsf"), 1e-9);
 }
 
 TEST(CliContact, BallBearingInSiMatchingTheLibrary) {

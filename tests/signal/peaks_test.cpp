@@ -61,6 +61,35 @@ TEST(FaultFamilies, LabelsNearestLineWithinTolerance) {
   EXPECT_EQ(label_frequency(4.0 * shaft * 1.015, lines, 0.02), "4xf_shaft");
 }
 
+// Every line carries its family's machine name next to the human label: sidebands belong to
+// the family they modulate, odd BSF harmonics to the element.
+TEST(FaultFamilies, LinesAndPeaksCarryTheFamily) {
+  const auto bearing = io::resolve_bearing("SKF 6205-2RS JEM");
+  const double shaft = 1797.0 / 60.0;
+  const auto f = kinematics::defect_frequencies(bearing, shaft);
+  const auto lines = fault_family_lines(f, shaft);
+  const auto family_at = [&](double frequency) {
+    const FamilyLine* line = labelling_line(frequency, lines);
+    return line != nullptr ? family_name(line->family) : std::string_view("(none)");
+  };
+  EXPECT_EQ(family_at(shaft), "shaft");
+  EXPECT_EQ(family_at(f.ftf), "cage");
+  EXPECT_EQ(family_at(2.0 * f.bpfo), "outer");
+  EXPECT_EQ(family_at(f.bpfi - shaft), "inner");
+  EXPECT_EQ(family_at(f.bsf), "element");
+  EXPECT_EQ(family_at(f.element_defect - f.ftf), "element");
+  EXPECT_EQ(family_at(4.0 * shaft * 1.015), "(none)");
+  std::vector<Peak> peaks(2);
+  peaks[0].frequency = f.element_defect;
+  peaks[1].frequency = 4.0 * shaft * 1.015;
+  label_peaks(peaks, lines, {{"f_n1", 4.0 * shaft * 1.015, LineFamily::natural}});
+  EXPECT_EQ(peaks[0].label, "2xBSF");
+  EXPECT_EQ(peaks[0].family, LineFamily::element);
+  EXPECT_EQ(peaks[1].label, "f_n1");
+  EXPECT_EQ(peaks[1].family, LineFamily::natural);
+  EXPECT_EQ(family_name(LineFamily::none), "");
+}
+
 // Named frequencies (natural frequencies of a run, later wave-passage lines) share the labeller:
 // a peak near f_n1 only is "f_n1"; near both a fault line and a named frequency the fault family
 // wins (priority), even when the named one is nearer; non-positive frequencies give no line.

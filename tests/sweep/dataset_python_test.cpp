@@ -143,7 +143,9 @@ void write_synthetic_dataset(const std::string& path) {
     z[i] = z_of(i);
     p2p[i] = p2p_of(i);
     rms[i] = i == kFailed ? std::numeric_limits<double>::quiet_NaN() : 0.3 * p2p[i];
-    label[i] = "Z" + std::to_string(int(z[i]));
+    // Built by append: GCC 12's -Wrestrict misfires on "Z" + std::string.
+    label[i] = "Z";
+    label[i] += std::to_string(int(z[i]));
     defect[i] = "[ { type = 'pit', surface = 'outer_race', width = '1 mm' } ]";
     case_text[i] = "# case " + std::to_string(i) + "\n";
   }
@@ -307,6 +309,44 @@ TEST(DatasetPython, SummaryAndCsv) {
              dir.file("err"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("cannot read"), std::string::npos) << missing.err;
+}
+
+// A dataset written before the fault-family vocabulary (label `ball`): load() reads a label
+// column of fault families with today's spelling and says so; other label columns keep theirs.
+TEST(DatasetPython, OldFaultLabelsReadWithTheNewSpelling) {
+  SKIP_WITHOUT("h5py, numpy", "python3-h5py");
+  ScratchDirectory dir;
+  const std::string path = dir.file("old_labels.h5");
+  {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    number_attribute(file, "case_count", 4.0);
+    const hid_t labels = H5Gcreate2(file, "labels", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    texts(labels, "fault", {"healthy", "inner", "outer", "ball"});
+    texts(labels, "part", {"ball", "ball", "race", "cage"});
+    H5Gclose(labels);
+    H5Fclose(file);
+  }
+  const std::string script = dir.file("check.py");
+  std::ofstream(script) << R"(import json, sys
+sys.path.insert(0, "python")
+import raceway_dataset
+d = raceway_dataset.load(sys.argv[1])
+print(json.dumps({"fault": list(d["labels"]["fault"]), "part": list(d["labels"]["part"]),
+                  "renames": d["label_renames"]}))
+)";
+  const ProcessResult r = python(quoted(script) + " " + quoted(path), dir.file("err"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("fault"), nlohmann::json::array({"healthy", "inner", "outer", "element"}));
+  EXPECT_EQ(j.at("part"), nlohmann::json::array({"ball", "ball", "race", "cage"}));
+  EXPECT_EQ(j.at("renames"), nlohmann::json::parse(R"({"fault": {"ball": "element"}})"));
+  const ProcessResult summary =
+      python(module("raceway_dataset.py") + " " + quoted(path) + " --summary", dir.file("err"));
+  ASSERT_EQ(summary.exit_code, 0) << summary.err;
+  EXPECT_NE(summary.out.find("element x1, healthy x1, inner x1, outer x1 (read from the old "
+                             "spelling ball -> element)"),
+            std::string::npos)
+      << summary.out;
 }
 
 // Each output against each numeric parameter; connector[1].bearing.elements always equals

@@ -4,10 +4,17 @@
 // document, so the plotting script only draws and the figures agree with `raceway analyze`.
 #pragma once
 
+#include <cstddef>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <vector>
 
-namespace raceway::app {
+#include "raceway/analysis/results_labelling.hpp"
+#include "raceway/io/results_file.hpp"
+#include "raceway/signal/peaks.hpp"
+
+namespace raceway::analysis {
 
 struct ReportDataOptions {
   std::string signal;  ///< channel for spectrum, envelope, histogram ("" = first acceleration)
@@ -24,4 +31,60 @@ nlohmann::json results_report_data(const std::string& path, const ReportDataOpti
 /// Report data of a `raceway curve` CSV. InputError naming the file and line on a bad row.
 nlohmann::json curve_report_data(const std::string& path);
 
-}  // namespace raceway::app
+// The sections of a run's report data, one per figure, in the order results_report_data puts
+// them: each can be computed (and tested) alone from the record and the labels.
+
+/// What a run's report analyses.
+struct ReportRecord {
+  const io::ResultsData& data;
+  /// Bodies with channels B.d and B.velocity.d for some translation d, in file order (a base
+  /// body records B.displacement.d instead).
+  std::vector<std::string> rigid_bodies{};
+  std::size_t signal_channel = 0;  ///< index into data.channels of the analysed signal
+  std::string body{};              ///< body of the time and orbit figures, "" when none
+  std::size_t samples = 0;         ///< finite prefix of the signal and the body's channels
+  double sample_rate = 0.0;        ///< [Hz]: the file's sample_rate, else from the time column
+  std::vector<double> signal{};    ///< the analysed signal's first `samples` values
+};
+
+/// The signal: --signal, else the first absolute acceleration of a rigid body (what an
+/// accelerometer on the machine gives); the body: --body, else the signal's, else the first
+/// rigid body. A diverged run is analysed up to its first non-finite sample. InputError naming
+/// the file and option for a missing signal or body; ComputeError for < 2 finite samples.
+ReportRecord report_record(const io::ResultsData& data, const ReportDataOptions& options);
+
+/// The fault-family labels of a record: the bearing and speed (find_labelling), or why none.
+struct ReportLabels {
+  std::optional<Labelling> labelling;
+  std::string note;                       ///< why there are no labels ("" with labels)
+  std::vector<signal::FamilyLine> lines;  ///< fault_family_lines of the labelling
+};
+
+ReportLabels report_labels(const ReportRecord& record);
+
+/// "time": the body's displacements about their mean, then the analysed signal.
+nlohmann::json time_figure(const ReportRecord& record);
+
+/// "spectrum": flat-top amplitude spectrum, whole range and the fault-family range
+/// 0 … max(6·BPFI, 12·f_shaft), labelled peaks and family markers.
+nlohmann::json spectrum_figure(const ReportRecord& record, const ReportLabels& labels);
+
+/// "envelope": envelope spectrum in the fast kurtogram's band; nullopt below 512 samples.
+std::optional<nlohmann::json> envelope_figure(const ReportRecord& record,
+                                              const ReportLabels& labels);
+
+/// "orbit" (y against x of the body) or "phase_plane" (velocity against displacement of its
+/// first translation); nullopt without a body.
+std::optional<nlohmann::json> orbit_figure(const ReportRecord& record);
+
+/// "bearing_loads": largest element load of every bearing over time, and the per-element loads
+/// of the first bearing that recorded them; nullopt when no bearing load is recorded.
+std::optional<nlohmann::json> bearing_loads_figure(const ReportRecord& record);
+
+/// "histogram": probability density with the Gaussian of the same mean and σ, and statistics.
+nlohmann::json histogram_figure(const ReportRecord& record);
+
+/// The metadata table: [name, value] rows of the run, the analysed signal and the labels.
+nlohmann::json results_metadata(const ReportRecord& record, const ReportLabels& labels);
+
+}  // namespace raceway::analysis

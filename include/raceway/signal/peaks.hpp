@@ -22,11 +22,18 @@
 // fault family is the diagnostic statement, and a resonance near a fault line is reported by its
 // own list (e.g. `raceway modes`). A named frequency is one line: no harmonics, no sidebands
 // (add them to the list under their own names when a source has them).
+//
+// Families: every line, and so every labelled peak, carries the machine name of what it belongs
+// to next to its human label — `outer` (BPFO and harmonics), `inner` (BPFI, harmonics and their
+// ±f_shaft sidebands), `element` (BSF harmonics, 2·BSF and its ±FTF sidebands), `cage` (FTF),
+// `shaft` (f_shaft), and for named frequencies the family their source gives (`natural`,
+// `wave_passage`). Programs read the family; people read the label ("2xBPFI", "BPFI+f_shaft").
 #pragma once
 
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "raceway/kinematics/frequencies.hpp"
@@ -34,11 +41,18 @@
 
 namespace raceway::signal {
 
+/// What a line belongs to (family_name gives the name every JSON uses).
+enum class LineFamily { none, shaft, cage, outer, inner, element, natural, wave_passage };
+
+/// "", "shaft", "cage", "outer", "inner", "element", "natural", "wave_passage".
+std::string_view family_name(LineFamily family);
+
 struct Peak {
-  double frequency = 0.0;  ///< interpolated [Hz]
-  double amplitude = 0.0;  ///< value of the peak bin, in the spectrum's unit
-  std::size_t bin = 0;     ///< index of the local maximum in the spectrum
-  std::string label;       ///< fault-family label, "" when none (see label_peaks)
+  double frequency = 0.0;                ///< interpolated [Hz]
+  double amplitude = 0.0;                ///< value of the peak bin, in the spectrum's unit
+  std::size_t bin = 0;                   ///< index of the local maximum in the spectrum
+  std::string label;                     ///< fault-family label, "" when none (see label_peaks)
+  LineFamily family = LineFamily::none;  ///< family of the labelling line
 };
 
 struct PeakOptions {
@@ -59,6 +73,7 @@ struct FamilyLine {
   /// Among the lines within tolerance the smallest value wins (then the nearest line). Fault
   /// families: 0; named frequencies: kNamedFrequencyPriority unless the caller chooses.
   int priority = 0;
+  LineFamily family = LineFamily::none;
 };
 
 /// Default priority of named frequencies: behind the fault families.
@@ -68,7 +83,8 @@ inline constexpr int kNamedFrequencyPriority = 1;
 /// frequencies "f_n1", …; wave-passage frequencies of a waviness defect, …).
 struct NamedFrequency {
   std::string name;
-  double frequency = 0.0;  ///< [Hz]; a value ≤ 0 or not finite gives no line
+  double frequency = 0.0;                ///< [Hz]; a value ≤ 0 or not finite gives no line
+  LineFamily family = LineFamily::none;  ///< of the source, e.g. natural for f_n1
 };
 
 /// One line per named frequency, at `priority`; non-positive and non-finite frequencies dropped.
@@ -89,12 +105,16 @@ struct FamilyOptions {
 std::vector<FamilyLine> fault_family_lines(const kinematics::DefectFrequencies& frequencies,
                                            double shaft_hz, const FamilyOptions& options = {});
 
-/// Label of the line within |f − f_line| ≤ relative_tolerance · f_line of the highest priority
-/// (smallest `priority`), the nearest of those; "" if none.
+/// The line within |f − f_line| ≤ relative_tolerance · f_line of the highest priority (smallest
+/// `priority`), the nearest of those; nullptr if none.
+const FamilyLine* labelling_line(double frequency, const std::vector<FamilyLine>& lines,
+                                 double relative_tolerance = 0.01);
+
+/// Label of labelling_line; "" if none.
 std::string label_frequency(double frequency, const std::vector<FamilyLine>& lines,
                             double relative_tolerance = 0.01);
 
-/// Set the label of every peak (label_frequency with the same tolerance).
+/// Set the label and family of every peak (labelling_line with the same tolerance).
 void label_peaks(std::vector<Peak>& peaks, const std::vector<FamilyLine>& lines,
                  double relative_tolerance = 0.01);
 

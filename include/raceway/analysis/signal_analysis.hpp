@@ -1,0 +1,126 @@
+// The analyses of `raceway analyze` (docs/analysis.md) on one sampled signal: the spectrum of
+// the chosen kind with its default peak range, peaks labelled by the bearing's fault families
+// and the lines the file stores, the order spectrum of a run-up, and the JSON forms of peaks and
+// statistics that every analysis prints. Options and their units are the caller's: everything
+// here is in SI, and bad arguments surface as the signal layer's std::invalid_argument.
+#pragma once
+
+#include <cstddef>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "raceway/geometry/bearing_geometry.hpp"
+#include "raceway/io/signal_input.hpp"
+#include "raceway/kinematics/frequencies.hpp"
+#include "raceway/signal/envelope.hpp"
+#include "raceway/signal/orders.hpp"
+#include "raceway/signal/peaks.hpp"
+#include "raceway/signal/spectrum.hpp"
+#include "raceway/signal/statistics.hpp"
+
+namespace raceway::analysis {
+
+enum class SpectrumKind { amplitude, psd, envelope, spectrogram };
+
+/// The analysis' name in JSON: "spectrum", "psd", "envelope", "spectrogram".
+const char* analysis_name(SpectrumKind kind);
+
+struct SpectrumSettings {
+  SpectrumKind kind = SpectrumKind::amplitude;
+  /// nullopt: flattop for the amplitude spectrum (amplitudes within 0.02 %), hann otherwise.
+  std::optional<signal::Window> window{};
+  /// Welch segment / spectrogram frame [samples]; 0 = min(N, 4096) / min(N, 1024).
+  std::size_t segment_length = 0;
+  double overlap = 0.5;  ///< Welch / spectrogram overlap fraction, [0, 1)
+  bool squared_envelope = false;
+  std::optional<signal::FrequencyBand> envelope_band{};  ///< nullopt: the fast kurtogram's band
+};
+
+/// The band an envelope spectrum was taken in.
+struct EnvelopeBand {
+  signal::FrequencyBand band;
+  bool automatic = false;          ///< chosen by the fast kurtogram
+  double spectral_kurtosis = 0.0;  ///< of the chosen band (automatic only, else 0)
+};
+
+/// One frame's strongest bin of a spectrogram (DC left out).
+struct RidgePoint {
+  double time = 0.0;       ///< frame centre [s]
+  double frequency = 0.0;  ///< [Hz]
+  double amplitude = 0.0;
+};
+
+struct SpectrumAnalysis {
+  signal::Spectrum spectrum;  ///< what the peaks are read from; spectrogram: the frame mean
+  signal::Window window = signal::Window::hann;
+  std::size_t segment_length = 0;        ///< PSD segment, spectrogram frame [samples]; else 0
+  std::optional<EnvelopeBand> envelope;  ///< envelope only
+  std::optional<signal::Spectrogram> spectrogram;  ///< spectrogram only
+  std::vector<RidgePoint> ridge;                   ///< spectrogram only, dim frames
+  /// Default range of the peak search [Hz]: 0 … Nyquist; the envelope 5 Hz … band width (it
+  /// holds modulation frequencies below the band width; below 5 Hz are its mean's leakage and
+  /// slow drift).
+  double min_peak_frequency = 0.0;
+  double max_peak_frequency = 0.0;
+};
+
+/// The spectrum of `samples` (f_s = sample_rate [Hz]) of the kind and settings given.
+SpectrumAnalysis analyse_spectrum(const std::vector<double>& samples, double sample_rate,
+                                  const SpectrumSettings& settings);
+
+/// A bearing whose inner ring turns at shaft_hz, outer ring fixed.
+struct BearingAtSpeed {
+  geometry::BearingGeometry bearing;
+  double shaft_hz = 0.0;  ///< [Hz]
+};
+
+/// The bearing and shaft speed a Raceway results file labels itself with (its stored
+/// configuration and the median of its speed channel, analysis/results_labelling.hpp); nullopt
+/// for other files and for runs without a spinning bearing.
+std::optional<BearingAtSpeed> bearing_of_results_file(const io::SampledSignal& input);
+
+/// What labels the peaks of one analysis.
+struct PeakLabelling {
+  std::optional<BearingAtSpeed> bearing;
+  kinematics::DefectFrequencies frequencies;     ///< of `bearing` at its speed (zeros without)
+  std::vector<signal::FamilyLine> family_lines;  ///< of `bearing`, empty without
+  /// The run's natural frequencies (f_n1, …); none for the envelope spectrum, which holds
+  /// modulation frequencies, where a resonance is no line.
+  std::vector<signal::NamedFrequency> natural;
+  /// The run's wave-passage frequencies: lines in every spectrum, the envelope's too (an
+  /// element meeting waves modulates its load).
+  std::vector<signal::NamedFrequency> wave_passage;
+};
+
+PeakLabelling peak_labelling(const io::SampledSignal& input, SpectrumKind kind,
+                             std::optional<BearingAtSpeed> bearing);
+
+/// Peaks of `spectrum`, strongest first, labelled within relative_tolerance: the fault families
+/// first, then the named frequencies (signal/peaks.hpp).
+std::vector<signal::Peak> labelled_peaks(const signal::Spectrum& spectrum,
+                                         const signal::PeakOptions& options,
+                                         const PeakLabelling& labelling, double relative_tolerance);
+
+struct OrderAnalysis {
+  signal::OrderSpectrum orders;
+  std::vector<signal::Peak> peaks;  ///< `frequency` in orders; labelled at f_shaft = 1
+  double mean_shaft_hz = 0.0;       ///< the order of a peak × this = its frequency [Hz]
+};
+
+/// Computed order tracking of `samples` with the shaft speed at every sample (shaft_hz [Hz],
+/// dim N); the peaks are labelled with the families of `bearing` in orders when given.
+OrderAnalysis analyse_orders(const std::vector<double>& samples, double sample_rate,
+                             const std::vector<double>& shaft_hz,
+                             const signal::OrderOptions& options, std::size_t max_peaks,
+                             const std::optional<geometry::BearingGeometry>& bearing,
+                             double relative_tolerance);
+
+/// {"frequency", "amplitude", "label", "family"}: `label` the human name ("2xBPFI",
+/// "BPFI+f_shaft", "f_n1", "" when none), `family` its machine name (signal::family_name).
+nlohmann::json peak_json(const signal::Peak& peak);
+
+/// Every field of the statistics by name (count, mean, rms, …, share_beyond_3_sigma).
+nlohmann::json statistics_json(const signal::SignalStatistics& statistics);
+
+}  // namespace raceway::analysis

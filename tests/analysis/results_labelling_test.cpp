@@ -1,0 +1,156 @@
+// Labelling from a results file: the bearing comes from the configuration the run stored (read
+// without building the System, so the files it names need not exist), the speed from the
+// recorded speed channel (median: a run-up is labelled at its steady speed).
+#include "raceway/analysis/results_labelling.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "raceway/io/bearing_config.hpp"
+
+namespace raceway::analysis {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// A run of 1000 samples: the shaft ramps up to 1797 rpm over the first 100, then turns
+// steadily; the housing is shaken by a measured record that is not on this machine.
+io::ResultsData run_up_results(const std::string& connectors) {
+  io::ResultsData data;
+  data.path = "run.h5";
+  data.text_attributes["config_path"] = "cases/cwru_rig.toml";
+  data.text_attributes["config_text"] = R"(
+[simulation]
+duration = "0.1 s"
+sample_rate = "10 kHz"
+
+[[body]]
+name = "shaft"
+dofs = ["x", "y"]
+mass = "2 kg"
+[body.speed]
+type = "ramp"
+speed = "1797 rpm"
+
+[[body]]
+name = "housing"
+type = "base"
+
+[excitation]
+type = "file"
+path = "/nonexistent/measured_shaker.csv"
+)" + connectors;
+  const double steady = 1797.0 / 60.0 * kTwoPi;
+  data.channels = {{"shaft.x", "m", ""}, {"shaft.speed", "rad/s", ""}};
+  data.values.resize(2);
+  for (int i = 0; i < 1000; ++i) {
+    data.time.push_back(i * 1e-4);
+    data.values[0].push_back(0.0);
+    data.values[1].push_back(i < 100 ? steady * i / 100.0 : steady);
+  }
+  return data;
+}
+
+const std::string kCatalogueConnector = R"(
+[[connector]]
+type = "bearing"
+name = "drive_end"
+between = ["shaft", "housing"]
+[connector.bearing]
+catalogue = "SKF 6205-2RS JEM"
+)";
+
+TEST(FindLabelling, BearingFromStoredConfigAndMedianSpeed) {
+  const auto data = run_up_results(kCatalogueConnector);
+  std::string why_not;
+  const auto l = find_labelling(data, data.time.size(), why_not);
+  ASSERT_TRUE(l) << why_not;
+  EXPECT_EQ(l->connector, "drive_end");
+  EXPECT_EQ(l->bearing.name, io::resolve_bearing("SKF 6205-2RS JEM").name);
+  // The median is the steady speed, not the mean of ramp and plateau.
+  EXPECT_DOUBLE_EQ(l->shaft_hz, 1797.0 / 60.0);
+  EXPECT_TRUE(l->speed_varies);
+  const auto expected = kinematics::defect_frequencies(l->bearing, 1797.0 / 60.0);
+  EXPECT_DOUBLE_EQ(l->frequencies.bpfo, expected.bpfo);
+  EXPECT_DOUBLE_EQ(l->frequencies.bpfi, expected.bpfi);
+  EXPECT_NEAR(l->frequencies.bpfi / l->shaft_hz, 5.4152, 1e-4);  // CWRU drive-end bearing
+}
+
+// Only the steady part: the speed does not vary.
+TEST(FindLabelling, SteadySpeedOverTheSamplesGiven) {
+  auto data = run_up_results(kCatalogueConnector);
+  for (auto& v : data.values[1]) v = 1797.0 / 60.0 * kTwoPi;
+  std::string why_not;
+  const auto l = find_labelling(data, data.time.size(), why_not);
+  ASSERT_TRUE(l) << why_not;
+  EXPECT_FALSE(l->speed_varies);
+}
+
+// The first bearing connector with a spinning body is used; an unnamed one is called as the
+// run calls it (bearing_<k>); a ring body turning on the outside gives outer-ring kinematics.
+TEST(FindLabelling, FirstSpinningBearingWithTheRunsDefaultName) {
+  const auto data = run_up_results(R"(
+[[connector]]
+type = "spring_damper"
+between = ["shaft", "housing"]
+stiffness = "1e6 N/m"
+
+[[connector]]
+type = "bearing"
+between = ["housing", "frame"]
+[connector.bearing]
+catalogue = "SKF 6205-2RS JEM"
+
+[[connector]]
+type = "bearing"
+between = ["hub", "shaft"]
+[connector.bearing]
+catalogue = "SKF 6205-2RS JEM"
+)");
+  std::string why_not;
+  const auto l = find_labelling(data, data.time.size(), why_not);
+  ASSERT_TRUE(l) << why_not;
+  EXPECT_EQ(l->connector, "bearing_2");
+  const auto expected = kinematics::defect_frequencies(l->bearing, 0.0, 1797.0 / 60.0);
+  EXPECT_DOUBLE_EQ(l->frequencies.bpfo, expected.bpfo);
+  EXPECT_DOUBLE_EQ(l->frequencies.outer_ring, 1797.0 / 60.0);
+}
+
+TEST(FindLabelling, ReasonsWhenNoLabelIsPossible) {
+  std::string why_not;
+  io::ResultsData bare;
+  EXPECT_FALSE(find_labelling(bare, 0, why_not));
+  EXPECT_NE(why_not.find("config_text"), std::string::npos) << why_not;
+
+  auto data = run_up_results(R"(
+[[connector]]
+type = "bearing"
+between = ["shaft", "housing"]
+[connector.bearing]
+catalogue = "SKF 6205-2RS JEN"
+)");
+  EXPECT_FALSE(find_labelling(data, data.time.size(), why_not));
+  // The catalogue's did-you-mean, with the key of the stored configuration.
+  EXPECT_NE(why_not.find("connector[0].bearing.catalogue"), std::string::npos) << why_not;
+  EXPECT_NE(why_not.find("SKF 6205-2RS JEM"), std::string::npos) << why_not;
+
+  data = run_up_results("");
+  EXPECT_FALSE(find_labelling(data, data.time.size(), why_not));
+  EXPECT_NE(why_not.find("bearing"), std::string::npos) << why_not;
+
+  data = run_up_results(kCatalogueConnector);
+  for (auto& v : data.values[1]) v = 0.0;
+  EXPECT_FALSE(find_labelling(data, data.time.size(), why_not));
+  EXPECT_NE(why_not.find("do not turn"), std::string::npos) << why_not;
+
+  data = run_up_results(kCatalogueConnector);
+  data.text_attributes["config_text"] = "[[connector]\n";
+  EXPECT_FALSE(find_labelling(data, data.time.size(), why_not));
+  EXPECT_NE(why_not.find("cases/cwru_rig.toml"), std::string::npos) << why_not;
+}
+
+}  // namespace
+}  // namespace raceway::analysis
