@@ -34,7 +34,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 set(RACEWAY_CATALOGUE_FILE ${CMAKE_CURRENT_SOURCE_DIR}/data/catalogue.toml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RACEWAY_CATALOGUE_FILE})
 file(READ ${RACEWAY_CATALOGUE_FILE} RACEWAY_CATALOGUE_TEXT)
-configure_file(src/io/catalogue_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/catalogue_text.cpp @ONLY)
+configure_file(src/config/catalogue_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/catalogue_text.cpp @ONLY)
 
 file(GLOB_RECURSE RACEWAY_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp
@@ -47,6 +47,7 @@ file(GLOB_RECURSE RACEWAY_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/model/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/solver/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/config/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/signal/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/run/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sweep/*.cpp)

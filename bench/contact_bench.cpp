@@ -5,9 +5,9 @@
 // so its cost decides how fine such a table can be at start-up.
 #include <benchmark/benchmark.h>
 
+#include "raceway/config/bearing_config.hpp"
 #include "raceway/contact/hertz_point.hpp"
 #include "raceway/contact/line_contact.hpp"
-#include "raceway/io/bearing_config.hpp"
 #include "raceway/kinematics/frequencies.hpp"
 
 namespace {
@@ -35,7 +35,7 @@ void BM_EllipseHamrockBrewe(benchmark::State& state) {
 BENCHMARK(BM_EllipseHamrockBrewe);
 
 void BM_BallRaceContactsAtAngle(benchmark::State& state) {
-  const auto& bearing = *io::Catalogue::builtin().find("Harris 218 angular contact");
+  const auto& bearing = *config::Catalogue::builtin().find("Harris 218 angular contact");
   double angle = 0.6;
   for (auto _ : state) {
     benchmark::DoNotOptimize(
@@ -47,7 +47,7 @@ void BM_BallRaceContactsAtAngle(benchmark::State& state) {
 BENCHMARK(BM_BallRaceContactsAtAngle);
 
 void BM_PointContactEvaluate(benchmark::State& state) {
-  const auto& bearing = *io::Catalogue::builtin().find("Harris 218 angular contact");
+  const auto& bearing = *config::Catalogue::builtin().find("Harris 218 angular contact");
   const auto contacts = contact::ball_race_contacts(bearing, 0.7, contact::HertzMethod::exact);
   double load = 100.0;
   for (auto _ : state) {
@@ -59,7 +59,7 @@ void BM_PointContactEvaluate(benchmark::State& state) {
 BENCHMARK(BM_PointContactEvaluate);
 
 void BM_DefectFrequencies(benchmark::State& state) {
-  const auto& bearing = *io::Catalogue::builtin().find("SKF 6205-2RS JEM");
+  const auto& bearing = *config::Catalogue::builtin().find("SKF 6205-2RS JEM");
   double speed = 30.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(kinematics::defect_frequencies(bearing, speed));

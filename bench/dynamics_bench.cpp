@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "raceway/io/case_config.hpp"
+#include "raceway/config/case_config.hpp"
 #include "raceway/model/equilibrium.hpp"
 #include "raceway/solver/integrator.hpp"
 
@@ -15,8 +15,8 @@ namespace {
 using namespace raceway;
 
 // The shipped thesis case with Z balls per bearing.
-io::Case thesis_case(int balls, const char* file = "thesis_5dof.toml") {
-  io::Case c = io::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/" + file);
+config::Case thesis_case(int balls, const char* file = "thesis_5dof.toml") {
+  config::Case c = config::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/" + file);
   if (balls != 8) {
     for (auto& b : c.system.bearings) {
       auto geometry = b.model.geometry;
@@ -31,7 +31,7 @@ io::Case thesis_case(int balls, const char* file = "thesis_5dof.toml") {
 }
 
 // State [q, q̇] at the case's static equilibrium, at rest.
-std::vector<double> equilibrium_state(const io::Case& c, model::SystemData& data) {
+std::vector<double> equilibrium_state(const config::Case& c, model::SystemData& data) {
   const auto eq = model::static_equilibrium(c.system, data);
   std::vector<double> y(2 * static_cast<size_t>(c.system.dof_count), 0.0);
   std::copy(eq.displacement.begin(), eq.displacement.end(), y.begin());
@@ -39,7 +39,7 @@ std::vector<double> equilibrium_state(const io::Case& c, model::SystemData& data
 }
 
 // The right-hand side at equilibrium, time advancing by 1 µs a call (the cage shift changes).
-void time_rhs(benchmark::State& state, const io::Case& c) {
+void time_rhs(benchmark::State& state, const config::Case& c) {
   model::SystemData data = model::make_data(c.system);
   std::vector<double> y = equilibrium_state(c, data), ydot(y.size());
   double t = 0.0;
@@ -72,7 +72,7 @@ BENCHMARK(BM_ThesisDefectsRhs);
 
 void BM_ThesisSimulatedSecondsPerWallSecond(benchmark::State& state) {
   const int balls = static_cast<int>(state.range(0));
-  io::Case c = thesis_case(balls);
+  config::Case c = thesis_case(balls);
   model::SystemData data = model::make_data(c.system);
   const std::vector<double> y0 = equilibrium_state(c, data);
   const double simulated = 0.05;

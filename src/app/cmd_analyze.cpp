@@ -12,8 +12,8 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "raceway/config/bearing_config.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/io/bearing_config.hpp"
 #include "raceway/io/results_file.hpp"
 #include "raceway/io/signal_input.hpp"
 #include "raceway/kinematics/frequencies.hpp"
@@ -210,7 +210,7 @@ void run_orders(const Options& o, const io::SampledSignal& input) {
                       {"samples_per_revolution", orders.samples_per_revolution},
                       {"resolution", orders.spectrum.resolution}};
   if (!o.bearing.empty()) {
-    const auto bearing = io::resolve_bearing(o.bearing);
+    const auto bearing = config::resolve_bearing(o.bearing);
     signal::label_peaks(
         peaks, signal::fault_family_lines(kinematics::defect_frequencies(bearing, 1.0), 1.0),
         o.tolerance);
@@ -289,7 +289,7 @@ void run(const Options& o) {
   std::optional<geometry::BearingGeometry> bearing;
   double shaft_hz = 0.0;
   if (!o.bearing.empty()) {
-    bearing = io::resolve_bearing(o.bearing);
+    bearing = config::resolve_bearing(o.bearing);
     if (!o.speed.empty()) {
       shaft_hz = parse_option_quantity(o.speed, units::Dimension::angular_speed, "--speed") /
                  (2.0 * units::pi);

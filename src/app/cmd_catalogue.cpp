@@ -3,7 +3,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/bearing_config.hpp"
 
 namespace raceway::app {
 
@@ -12,7 +12,7 @@ void add_catalogue_command(CLI::App& app) {
   static bool json = false;
   cmd->add_flag("--json", json, "Print the catalogue as JSON (SI units)");
   cmd->callback([] {
-    const auto& catalogue = io::Catalogue::builtin();
+    const auto& catalogue = config::Catalogue::builtin();
     if (json) {
       nlohmann::json list = nlohmann::json::array();
       for (const auto& b : catalogue.entries()) {

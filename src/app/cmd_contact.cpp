@@ -6,9 +6,9 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "raceway/config/bearing_config.hpp"
 #include "raceway/contact/hertz_point.hpp"
 #include "raceway/contact/line_contact.hpp"
-#include "raceway/io/bearing_config.hpp"
 
 namespace raceway::app {
 namespace {
@@ -65,7 +65,7 @@ void add_contact_command(CLI::App& app) {
       ->check(CLI::IsMember({"exact", "hamrock_brewe"}));
   cmd->add_flag("--json", o.json, "Print JSON (SI units)");
   cmd->callback([] {
-    const auto bearing = io::resolve_bearing(o.bearing);
+    const auto bearing = config::resolve_bearing(o.bearing);
     const double load = parse_option_quantity(o.load, units::Dimension::force, "--load");
     if (!(load >= 0.0)) {
       throw InputError({"<command line>", 0}, "--load", "\"" + o.load + "\"",

@@ -4,7 +4,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/bearing_config.hpp"
 #include "raceway/kinematics/frequencies.hpp"
 
 namespace raceway::app {
@@ -29,7 +29,7 @@ void add_freq_command(CLI::App& app) {
                   "Operating contact angle instead of the free one, e.g. \"15 deg\"");
   cmd->add_flag("--json", o.json, "Print JSON (frequencies in Hz)");
   cmd->callback([] {
-    const auto bearing = io::resolve_bearing(o.bearing);
+    const auto bearing = config::resolve_bearing(o.bearing);
     constexpr double two_pi = 2.0 * units::pi;
     const double inner_hz =
         parse_option_quantity(o.speed, units::Dimension::angular_speed, "--speed") / two_pi;

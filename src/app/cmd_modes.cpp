@@ -5,8 +5,8 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "raceway/config/case_config.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/io/case_config.hpp"
 #include "raceway/model/equilibrium.hpp"
 #include "raceway/model/modes.hpp"
 #include "raceway/signal/peaks.hpp"
@@ -25,7 +25,7 @@ void add_modes_command(CLI::App& app) {
   cmd->add_option("CASE", o.case_file, "Case file (TOML), see docs/case_file.md")->required();
   cmd->add_flag("--json", o.json, "Print JSON (Hz, SI shapes)");
   cmd->callback([] {
-    const io::Case c = io::read_case(o.case_file);
+    const config::Case c = config::read_case(o.case_file);
     const model::System& system = c.system;
     if (system.dof_count == 0) {
       throw InputError({o.case_file, 0}, "body", "", "the case has no free degree of freedom",

@@ -15,8 +15,8 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "raceway/config/case_config.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/io/case_config.hpp"
 #include "raceway/io/results_file.hpp"
 #include "raceway/run/run_case.hpp"
 #include "report_builder.hpp"
@@ -72,7 +72,7 @@ void add_run_command(CLI::App& app) {
   cmd->callback([] {
     // A missing matplotlib should stop the run before it starts, not after an hour.
     if (!o.report.empty()) check_report_preconditions(o.report, {});
-    io::CaseOverrides overrides;
+    config::CaseOverrides overrides;
     if (!o.duration.empty()) {
       overrides.duration = parse_option_quantity(o.duration, units::Dimension::time, "--duration");
     }
@@ -80,7 +80,7 @@ void add_run_command(CLI::App& app) {
       overrides.sample_rate =
           parse_option_quantity(o.sample_rate, units::Dimension::frequency, "--sample-rate");
     }
-    io::Case c = io::read_case(o.case_file, overrides);
+    config::Case c = config::read_case(o.case_file, overrides);
     std::string output = o.output;
     if (output.empty()) {
       output =

@@ -9,10 +9,10 @@
 #include <optional>
 #include <stdexcept>
 
+#include "raceway/config/bearing_config.hpp"
+#include "raceway/config/table_reader.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/io/bearing_config.hpp"
 #include "raceway/io/results_file.hpp"
-#include "raceway/io/table_reader.hpp"
 #include "raceway/kinematics/frequencies.hpp"
 #include "raceway/signal/envelope.hpp"
 #include "raceway/signal/peaks.hpp"

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/bearing_config.hpp"
 
 namespace raceway::app {
 namespace {
@@ -64,13 +64,13 @@ std::optional<Labelling> find_labelling(const io::ResultsData& data, std::size_t
     if (inner_speed == nullptr && outer_speed == nullptr) continue;
     Labelling l;
     try {
-      io::TableReader reader(*bearing_table, origin, "connector.bearing");
-      std::optional<io::TableReader> material;
+      config::TableReader reader(*bearing_table, origin, "connector.bearing");
+      std::optional<config::TableReader> material;
       if (const toml::table* m = root.get_as<toml::table>("material")) {
         material.emplace(*m, origin, "material");
       }
-      l.bearing =
-          io::read_bearing(reader, io::Catalogue::builtin(), material ? &*material : nullptr);
+      l.bearing = config::read_bearing(reader, config::Catalogue::builtin(),
+                                       material ? &*material : nullptr);
     } catch (const std::exception& error) {
       reason =
           fmt::format("the bearing of the stored configuration cannot be read: {}", error.what());

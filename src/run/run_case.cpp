@@ -220,10 +220,10 @@ void store(io::ResultsWriter& writer, const std::vector<Attribute>& attributes) 
   }
 }
 
-CaseRun::CaseRun(const io::Case& c) : case_(&c), data_(model::make_data(c.system)) {
+CaseRun::CaseRun(const config::Case& c) : case_(&c), data_(model::make_data(c.system)) {
   const int n = c.system.dof_count;
   initial_.assign(static_cast<size_t>(2 * n), 0.0);
-  if (c.simulation.initial_state == io::InitialState::equilibrium) {
+  if (c.simulation.initial_state == config::InitialState::equilibrium) {
     const auto eq = model::static_equilibrium(c.system, data_);
     std::copy(eq.displacement.begin(), eq.displacement.end(), initial_.begin());
     equilibrium_iterations_ = eq.iterations;
@@ -237,7 +237,7 @@ CaseRun::CaseRun(const io::Case& c) : case_(&c), data_(model::make_data(c.system
 }
 
 solver::Outcome CaseRun::integrate(const RowSink& sink) {
-  const io::Case& c = *case_;
+  const config::Case& c = *case_;
   auto observe = [&](double t, const std::vector<double>& state) {
     fill_row(c.system, data_, recorder_, t, state);
     return sink(t, recorder_.row);
@@ -246,7 +246,7 @@ solver::Outcome CaseRun::integrate(const RowSink& sink) {
                            1.0 / c.simulation.sample_rate, c.simulation.solver, observe);
 }
 
-io::RunMetadata run_metadata(const io::Case& c, const std::string& path,
+io::RunMetadata run_metadata(const config::Case& c, const std::string& path,
                              int equilibrium_iterations) {
   io::RunMetadata metadata;
   metadata.program_version = "raceway 0.1.0";
@@ -254,7 +254,7 @@ io::RunMetadata run_metadata(const io::Case& c, const std::string& path,
   metadata.config_text = c.config_text;
   metadata.text_attributes = {{"integrator", solver::method_name(c.simulation.solver.method)},
                               {"excitation", c.system.excitation.description()},
-                              {"resolved_config", io::resolved_config(c)}};
+                              {"resolved_config", config::resolved_config(c)}};
   metadata.numeric_attributes = {{"sample_rate", c.simulation.sample_rate},
                                  {"duration", c.simulation.duration},
                                  {"relative_tolerance", c.simulation.solver.relative_tolerance},

@@ -10,8 +10,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "raceway/config/case_config.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/io/case_config.hpp"
 #include "raceway/kinematics/frequencies.hpp"
 #include "raceway/run/run_case.hpp"
 #include "raceway/signal/envelope.hpp"
@@ -166,7 +166,7 @@ CaseResult run_case(const SweepPlan& plan, std::size_t index) {
   result.outputs.assign(plan.outputs.size(), kNaN);
   result.signals.assign(plan.record.size(), std::vector<double>(plan.record_samples, kNaN));
   try {
-    const io::Case c = io::read_case_text(plan.case_text(index), plan.base_path);
+    const config::Case c = config::read_case_text(plan.case_text(index), plan.base_path);
     run::CaseRun run(c);
     const std::vector<io::Channel>& channels = run.channels();
 

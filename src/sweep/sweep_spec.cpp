@@ -12,9 +12,9 @@
 #include <set>
 #include <sstream>
 
+#include "raceway/config/case_config.hpp"
+#include "raceway/config/table_reader.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/io/case_config.hpp"
-#include "raceway/io/table_reader.hpp"
 #include "raceway/run/run_case.hpp"
 
 namespace raceway::sweep {
@@ -215,7 +215,7 @@ struct RangeSpec {
   std::size_t count = 0;
 };
 
-RangeSpec read_range(io::TableReader& axis, const toml::table& raw, const std::string& kind) {
+RangeSpec read_range(config::TableReader& axis, const toml::table& raw, const std::string& kind) {
   axis.accept(kind);
   const toml::array* a = raw.get(kind)->as_array();
   const std::string valid =
@@ -344,7 +344,7 @@ std::string SweepPlan::case_description(std::size_t index) const {
 }
 
 SweepPlan read_sweep(const std::string& path) {
-  (void)io::parse_toml_file(path);  // a missing file or a syntax error, with its line
+  (void)config::parse_toml_file(path);  // a missing file or a syntax error, with its line
   return read_sweep_text(read_text_file(path), path);
 }
 
@@ -352,14 +352,14 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
   SweepPlan plan;
   plan.path = path;
   plan.text = text;
-  const toml::table root_table = io::parse_toml_text(text, path);
-  io::TableReader root(root_table, path, "");
+  const toml::table root_table = config::parse_toml_text(text, path);
+  config::TableReader root(root_table, path, "");
   auto sweep_reader = root.table("sweep");
   if (!sweep_reader) {
     throw InputError({path, 1}, "sweep", "", "no [sweep] table",
                      "a [sweep] table with base = \"case.toml\" and [[sweep.axis]] entries");
   }
-  io::TableReader& sweep = *sweep_reader;
+  config::TableReader& sweep = *sweep_reader;
   const toml::table& sweep_raw = *root_table.get("sweep")->as_table();
 
   // Base case, relative to the sweep file.
@@ -375,7 +375,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
   }
   plan.base_text = read_text_file(plan.base_path);
   plan.base =
-      std::make_shared<const toml::table>(io::parse_toml_text(plan.base_text, plan.base_path));
+      std::make_shared<const toml::table>(config::parse_toml_text(plan.base_text, plan.base_path));
   plan.combination = sweep.optional_choice("combination", {"grid", "zip"}).value_or("grid");
   const auto seed = sweep.optional_integer("seed");
   if (seed && *seed < 0) sweep.fail("seed", "negative seed", "an integer >= 0");
@@ -383,7 +383,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
   plan.hash = fnv1a(plan.base_text, fnv1a(text));
 
   // Axes.
-  std::vector<io::TableReader> axis_readers = sweep.table_list("axis");
+  std::vector<config::TableReader> axis_readers = sweep.table_list("axis");
   if (axis_readers.empty()) {
     sweep.fail("axis", "no [[sweep.axis]]", "at least one [[sweep.axis]] with key and values");
   }
@@ -392,7 +392,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
   std::size_t lhs_count = 0;
   std::set<std::string> keys;
   for (std::size_t a = 0; a < axis_readers.size(); ++a) {
-    io::TableReader& r = axis_readers[a];
+    config::TableReader& r = axis_readers[a];
     const toml::table& raw = *axis_raw.get(a)->as_table();
     Axis axis;
     axis.key = r.string("key");
@@ -567,9 +567,9 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
   for (std::size_t i = 0; i < plan.case_count; ++i) {
     plan.case_texts.push_back(plan.case_text(i));
     const std::string& case_text = plan.case_texts.back();
-    io::Case c;
+    config::Case c;
     try {
-      c = io::read_case_text(case_text, plan.base_path);
+      c = config::read_case_text(case_text, plan.base_path);
     } catch (const InputError& error) {
       throw InputError(
           {path, 0}, error.key(), error.value(),
@@ -604,9 +604,9 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
     }
     return std::string();
   };
-  auto check_signal = [&](io::TableReader& r, std::string_view key, const std::string& name) {
+  auto check_signal = [&](config::TableReader& r, std::string_view key, const std::string& name) {
     if (channel_names.count(name) > 0) return;
-    const std::string near = io::closest_match(name, channel_names);
+    const std::string near = config::closest_match(name, channel_names);
     std::string valid = "a recorded channel of `raceway run` (docs/results.md)";
     if (!near.empty()) valid = "did you mean \"" + near + "\"? " + valid;
     r.fail(key, "the case records no such signal", valid);
@@ -616,7 +616,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
 
   // Outputs.
   std::set<std::string> output_names;
-  for (io::TableReader& r : sweep.table_list("output")) {
+  for (config::TableReader& r : sweep.table_list("output")) {
     OutputSpec out;
     const std::string type = r.choice(
         "type", {"rms", "peak_to_peak", "max", "amplitude", "max_element_load", "max_pressure"});

@@ -9,7 +9,7 @@
 
 #include "raceway/bearing/bearing_model.hpp"
 #include "raceway/bearing/reference_bearings.hpp"
-#include "raceway/io/case_config.hpp"
+#include "raceway/config/case_config.hpp"
 #include "raceway/model/system.hpp"
 
 // The replacements below pair operator new with malloc and operator delete with free, as the
@@ -84,7 +84,7 @@ TEST(BearingEvaluate, AllocatesNothing) {
 TEST(SystemRhs, AllocatesNothing) {
   for (const char* name : {"thesis_5dof.toml", "esa_soft_preload_sine.toml", "rail_axle.toml",
                            "thesis_5dof_defects.toml", "rail_axle_pit.toml"}) {
-    const io::Case c = io::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/" + name);
+    const config::Case c = config::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/" + name);
     model::SystemData data = model::make_data(c.system);
     std::vector<double> y(static_cast<size_t>(2 * c.system.dof_count), 1e-7), ydot(y.size());
     g_allocations = 0;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/bearing_config.hpp"
 
 namespace raceway::contact {
 namespace {
@@ -171,7 +171,7 @@ TEST(HertzPoint, SeriesConstantOfEqualContactsAndZeroLoad) {
 }
 
 TEST(HertzPoint, BearingContactsSeriesDeflectionAddsUp) {
-  const auto* bearing = io::Catalogue::builtin().find("Harris 218 angular contact");
+  const auto* bearing = config::Catalogue::builtin().find("Harris 218 angular contact");
   ASSERT_NE(bearing, nullptr);
   const auto contacts = ball_race_contacts(*bearing, bearing->contact_angle, HertzMethod::exact);
   const double Q = 4000.0;

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
+#include "raceway/config/bearing_config.hpp"
 #include "raceway/contact/hertz_point.hpp"
-#include "raceway/io/bearing_config.hpp"
 
 namespace raceway::contact {
 namespace {
@@ -44,7 +44,7 @@ TEST(LineContact, SofterMaterialScalesStiffness) {
 // radius), so the series constant is K / 2^{10/9}; the convex inner contact is narrower and
 // more highly stressed.
 TEST(LineContact, RollerBearingContacts) {
-  const auto* bearing = io::Catalogue::builtin().find("f-803419.zl");
+  const auto* bearing = config::Catalogue::builtin().find("f-803419.zl");
   ASSERT_NE(bearing, nullptr);
   const auto c = roller_race_contacts(*bearing);
   EXPECT_NEAR(

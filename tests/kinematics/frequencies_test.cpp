@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/bearing_config.hpp"
 
 namespace raceway::kinematics {
 namespace {
@@ -10,7 +10,7 @@ namespace {
 // Liu, Wang, Li (rail axle bearing) Table 2: Z = 12, f_s = 15 Hz, D = 17.8 mm, P = 170 mm, α = 0
 // → BPFI 99.4, BPFO 80.6, FTF 6.7, BSF 70.8 Hz. The table rounds to 0.1 Hz: tolerance 0.05 Hz.
 TEST(Frequencies, RailAxleBearingTable2) {
-  const auto* bearing = io::Catalogue::builtin().find("F-803419.ZL");
+  const auto* bearing = config::Catalogue::builtin().find("F-803419.ZL");
   ASSERT_NE(bearing, nullptr);
   const auto f = defect_frequencies(*bearing, 15.0);
   EXPECT_NEAR(f.bpfi, 99.4, 0.05);
@@ -23,7 +23,7 @@ TEST(Frequencies, RailAxleBearingTable2) {
 // CWRU drive-end SKF 6205-2RS JEM, published multiples of shaft speed (CWRU Bearing Data Center):
 // BPFI 5.4152, BPFO 3.5848, FTF 0.39828, BSF 2.3567 — given to 4–5 digits: tolerance 1e-4.
 TEST(Frequencies, CwruDriveEndMultiples) {
-  const auto* bearing = io::Catalogue::builtin().find("skf 6205-2rs jem");
+  const auto* bearing = config::Catalogue::builtin().find("skf 6205-2rs jem");
   ASSERT_NE(bearing, nullptr);
   const auto f = defect_frequencies(*bearing, 1.0);
   EXPECT_NEAR(f.bpfi, 5.4152, 1e-4);
@@ -35,7 +35,7 @@ TEST(Frequencies, CwruDriveEndMultiples) {
 // CWRU fan-end SKF 6203-2RS JEM: BPFI 4.9469, BPFO 3.0530, FTF 0.3817, BSF 1.9940. CWRU's
 // multiples come from dimensions rounded to 4 digits: tolerance 2e-4 (3e-4 for BSF).
 TEST(Frequencies, CwruFanEndMultiples) {
-  const auto* bearing = io::Catalogue::builtin().find("SKF 6203-2RS JEM");
+  const auto* bearing = config::Catalogue::builtin().find("SKF 6203-2RS JEM");
   ASSERT_NE(bearing, nullptr);
   const auto f = defect_frequencies(*bearing, 1.0);
   EXPECT_NEAR(f.bpfi, 4.9469, 1e-4);
@@ -73,7 +73,7 @@ TEST(Frequencies, IdentitiesForAnyRingSpeeds) {
 }
 
 TEST(Frequencies, ContactAngleReducesGamma) {
-  const auto* bearing = io::Catalogue::builtin().find("Harris 218 angular contact");
+  const auto* bearing = config::Catalogue::builtin().find("Harris 218 angular contact");
   ASSERT_NE(bearing, nullptr);
   const auto at_free = defect_frequencies(*bearing, 10.0);
   const auto at_zero = defect_frequencies_at(*bearing, 0.0, 10.0);

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <string>
 
-#include "raceway/io/case_config.hpp"
+#include "raceway/config/case_config.hpp"
 #include "raceway/kinematics/frequencies.hpp"
 #include "raceway/model/equilibrium.hpp"
 #include "raceway/signal/envelope.hpp"
@@ -61,7 +61,7 @@ struct SteadyRun {
 };
 
 SteadyRun simulate(const std::string& text) {
-  io::Case c = io::read_case_text(text, "defect_lines_test");
+  config::Case c = config::read_case_text(text, "defect_lines_test");
   model::SystemData data = model::make_data(c.system);
   const int n = c.system.dof_count;
   std::vector<double> y0(2 * static_cast<size_t>(n), 0.0);
@@ -274,7 +274,7 @@ TEST(DefectLines, WavyBallGivesCageAndWavePassageFrequencies) {
   const std::string wavy =
       "[[connector.defect]]\ntype = \"waviness\"\nsurface = \"element\"\nelements = [0]\n"
       "orders = [4]\namplitudes = [\"0.2 um\"]\n";
-  io::Case c = io::read_case_text(thesis_case(wavy, ""), "wavy");
+  config::Case c = config::read_case_text(thesis_case(wavy, ""), "wavy");
   const auto waves = surface::wave_passage_frequencies(
       c.system.bearings[0].surface.defects, c.system.bearings[0].model.geometry, 5000.0 / 60.0);
   ASSERT_EQ(waves.size(), 1u);

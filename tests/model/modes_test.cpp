@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "model/test_systems.hpp"
-#include "raceway/io/case_config.hpp"
+#include "raceway/config/case_config.hpp"
 #include "raceway/model/equilibrium.hpp"
 #include "raceway/statics/bearing_set.hpp"
 
@@ -211,8 +211,8 @@ TEST(Modes, FiveDofShaftMatchesAnalyticAssembly) {
 // ESA hard-preloaded pair (1 axial DOF): √(K_pair/m)/2π with K_pair = 2 dF_a/dδ_a of
 // statics::axial_preload (closed form, thesis eq. 3.18) at the 160 N preload, to 0.1 %.
 TEST(Modes, EsaHardPairAxialModeFromStatics) {
-  io::Case c =
-      io::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/esa_hard_preload_sine.toml");
+  config::Case c =
+      config::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/esa_hard_preload_sine.toml");
   System& system = c.system;
   system.excited = false;
   system.excitation = BaseExcitation::none();

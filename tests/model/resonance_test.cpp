@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "raceway/io/case_config.hpp"
+#include "raceway/config/case_config.hpp"
 #include "raceway/model/equilibrium.hpp"
 #include "raceway/solver/integrator.hpp"
 #include "raceway/statics/bearing_set.hpp"
@@ -32,8 +32,8 @@ struct CrossingCounter {
 // √(K_pair/m)/2π, K_pair = 2 dF_a/dδ_a at the preload (two bearings in parallel on the shaft,
 // ESA Fig. 2: "approximated by twice the stiffness of a single bearing"), within 1 %.
 TEST(Resonance, EsaHardPairAxialFrequencyFromStatics) {
-  io::Case c =
-      io::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/esa_hard_preload_sine.toml");
+  config::Case c =
+      config::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/esa_hard_preload_sine.toml");
   System& system = c.system;
   system.excited = false;
   system.excitation = BaseExcitation::none();

@@ -3,7 +3,7 @@
 
 #include <initializer_list>
 
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/bearing_config.hpp"
 #include "raceway/model/system.hpp"
 
 namespace raceway::test {
@@ -36,7 +36,7 @@ inline model::System shaft_on_bearing(
 }
 
 inline geometry::BearingGeometry catalogue_bearing(const char* name) {
-  return *io::Catalogue::builtin().find(name);
+  return *config::Catalogue::builtin().find(name);
 }
 
 }  // namespace raceway::test

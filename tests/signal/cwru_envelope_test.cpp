@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/bearing_config.hpp"
 #include "raceway/io/signal_input.hpp"
 #include "raceway/kinematics/frequencies.hpp"
 #include "raceway/signal/envelope.hpp"
@@ -37,7 +37,7 @@ CwruResult analyse(const std::string& dir, const std::string& file, const std::s
   CwruResult result;
   result.shaft_hz = signal.scalars.at(record + "RPM") / 60.0;
   result.frequencies =
-      kinematics::defect_frequencies(io::resolve_bearing("SKF 6205-2RS JEM"), result.shaft_hz);
+      kinematics::defect_frequencies(config::resolve_bearing("SKF 6205-2RS JEM"), result.shaft_hz);
   result.envelope = envelope_spectrum(signal.values, signal.sample_rate);
   // Lines from 5 Hz (below: leakage of the envelope's mean and slow drift) to 500 Hz.
   result.peaks = find_peaks(result.envelope.spectrum,

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/bearing_config.hpp"
 
 namespace raceway::signal {
 namespace {
@@ -44,7 +44,7 @@ TEST(FindPeaks, IgnoresMaximaBelowTheNoiseFloor) {
 
 // SKF 6205-2RS JEM at 1797 rpm (CWRU): BPFI 5.4152, BPFO 3.5848, FTF 0.39828 × f_shaft.
 TEST(FaultFamilies, LabelsNearestLineWithinTolerance) {
-  const auto bearing = io::resolve_bearing("SKF 6205-2RS JEM");
+  const auto bearing = config::resolve_bearing("SKF 6205-2RS JEM");
   const double shaft = 1797.0 / 60.0;
   const auto f = kinematics::defect_frequencies(bearing, shaft);
   const auto lines = fault_family_lines(f, shaft);
@@ -65,7 +65,7 @@ TEST(FaultFamilies, LabelsNearestLineWithinTolerance) {
 // a peak near f_n1 only is "f_n1"; near both a fault line and a named frequency the fault family
 // wins (priority), even when the named one is nearer; non-positive frequencies give no line.
 TEST(NamedFrequencies, LabelPeaksBehindTheFaultFamilies) {
-  const auto bearing = io::resolve_bearing("SKF 6205-2RS JEM");
+  const auto bearing = config::resolve_bearing("SKF 6205-2RS JEM");
   const double shaft = 1797.0 / 60.0;
   const auto f = kinematics::defect_frequencies(bearing, shaft);
   const auto families = fault_family_lines(f, shaft);

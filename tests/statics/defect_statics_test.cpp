@@ -8,7 +8,7 @@
 
 #include "../app/cli_runner.hpp"
 #include "../support/scratch_directory.hpp"
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/bearing_config.hpp"
 #include "raceway/statics/bearing_set.hpp"
 
 namespace raceway::statics {
@@ -16,7 +16,7 @@ namespace {
 
 SetEquilibrium radial_equilibrium(const surface::DefectSet& defects) {
   BearingSetSpec spec;
-  spec.bearings = {*io::Catalogue::builtin().find("Harris 209 deep groove")};
+  spec.bearings = {*config::Catalogue::builtin().find("Harris 209 deep groove")};
   spec.bearings[0].diametral_clearance = 0.015e-3;
   spec.defects = {defects};
   const BearingSetModel model = compile_set(spec);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "raceway/bearing/bearing_model.hpp"
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/bearing_config.hpp"
 
 namespace raceway::surface {
 namespace {
@@ -89,7 +89,7 @@ TEST(SurfaceModel, BallWavinessOddOrdersCancelEvenOrdersDouble) {
 
 // A roller pit with an axial extent only opens the slices whose centres it covers.
 TEST(SurfaceModel, PitAxialExtentCoversOnlyItsSlices) {
-  const auto g = *io::Catalogue::builtin().find("F-803419.ZL");
+  const auto g = *config::Catalogue::builtin().find("F-803419.ZL");
   DefectSet d;
   Pit pit;
   pit.surface = Surface::outer_race;

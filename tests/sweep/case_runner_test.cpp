@@ -9,9 +9,9 @@
 #include <cstring>
 #include <limits>
 
+#include "raceway/config/case_config.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/core/units.hpp"
-#include "raceway/io/case_config.hpp"
 #include "raceway/kinematics/frequencies.hpp"
 
 namespace raceway::test {

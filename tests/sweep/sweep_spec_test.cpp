@@ -9,9 +9,9 @@
 #include <fstream>
 #include <set>
 
+#include "raceway/config/case_config.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/core/units.hpp"
-#include "raceway/io/case_config.hpp"
 #include "support/scratch_directory.hpp"
 
 namespace raceway::test {
@@ -111,7 +111,7 @@ logspace = [1, 100, 3]
   EXPECT_NEAR(preload.numbers[1], 10.0, 1e-14);  // 1·100^(1/2)
   EXPECT_EQ(preload.numbers[2], 100.0);
   // The value written into the case is the quantity text: the case reads 4000 rpm exactly.
-  const io::Case c = io::read_case_text(plan.case_text(9), plan.base_path);
+  const config::Case c = config::read_case_text(plan.case_text(9), plan.base_path);
   EXPECT_EQ(c.system.speed_profiles[0].at(0.0).speed,
             units::parse_quantity("4000 rpm", units::Dimension::angular_speed));
 }
@@ -188,8 +188,8 @@ label = "loads"
   ASSERT_EQ(plan.case_count, 2u);
   EXPECT_FALSE(plan.parameters[0].numeric);
   EXPECT_NE(plan.parameters[0].texts[1].find("20 N"), std::string::npos);
-  const io::Case one = io::read_case_text(plan.case_text(0), plan.base_path);
-  const io::Case two = io::read_case_text(plan.case_text(1), plan.base_path);
+  const config::Case one = config::read_case_text(plan.case_text(0), plan.base_path);
+  const config::Case two = config::read_case_text(plan.case_text(1), plan.base_path);
   EXPECT_EQ(one.system.loads.size() + 1, two.system.loads.size());
   EXPECT_NE(plan.case_text(1).find("20 N"), std::string::npos);
   EXPECT_EQ(plan.case_text(0).find("20 N"), std::string::npos);

@@ -133,7 +133,7 @@ struct Load {
   std::vector<std::array<double, kDofCount>> table_value;  ///< per time point
 };
 
-/// Everything constant during a run. Built by io::read_case (or by tests directly).
+/// Everything constant during a run. Built by config::read_case (or by tests directly).
 struct System {
   std::vector<Body> bodies;
   std::vector<BearingConnector> bearings;

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "raceway/bearing/contact_monitor.hpp"
-#include "raceway/io/case_config.hpp"
+#include "raceway/config/case_config.hpp"
 #include "raceway/io/results_file.hpp"
 #include "raceway/model/system.hpp"
 #include "raceway/solver/integrator.hpp"
@@ -69,7 +69,7 @@ using RowSink = std::function<bool(double time, std::span<const double> row)>;
 class CaseRun {
  public:
   /// Throws raceway::ComputeError when the equilibrium start has no solution.
-  explicit CaseRun(const io::Case& c);
+  explicit CaseRun(const config::Case& c);
 
   const std::vector<io::Channel>& channels() const { return recorder_.channels; }
   /// Newton iterations of the equilibrium start (0 when starting at rest).
@@ -84,7 +84,7 @@ class CaseRun {
   solver::Outcome integrate(const RowSink& sink);
 
  private:
-  const io::Case* case_;
+  const config::Case* case_;
   model::SystemData data_;
   std::vector<double> initial_;
   int equilibrium_iterations_ = 0;
@@ -95,7 +95,7 @@ class CaseRun {
 /// io::RunMetadata of `raceway run` for a case read from `path` (program version, case text,
 /// integrator, excitation, resolved config, output rate, duration, tolerances, equilibrium
 /// iterations).
-io::RunMetadata run_metadata(const io::Case& c, const std::string& path,
+io::RunMetadata run_metadata(const config::Case& c, const std::string& path,
                              int equilibrium_iterations);
 
 }  // namespace raceway::run

@@ -2,9 +2,9 @@
 // vary and how, the scalar outputs to keep per case, and optionally full signals.
 //
 // read_sweep() reads and validates everything before any simulation (DESIGN.md §3): the sweep
-// file with io::TableReader (file, line, key, value and what is valid in every error), the axes
-// expanded into one parameter table, every case text built and read with io::read_case_text, the
-// output signals and bearings checked against the recorded channels of the first case. A case
+// file with config::TableReader (file, line, key, value and what is valid in every error), the axes
+// expanded into one parameter table, every case text built and read with config::read_case_text,
+// the output signals and bearings checked against the recorded channels of the first case. A case
 // is the base case TOML with the axis values written over the named nodes; its text is exactly
 // what case_text(i) returns, so any case can be rerun alone with `raceway run`.
 #pragma once

@@ -1,5 +1,5 @@
 // [body.speed] and [excitation] tables; see the header and docs/excitation.md.
-#include "raceway/io/motion_config.hpp"
+#include "raceway/config/motion_config.hpp"
 
 #include <fmt/core.h>
 
@@ -18,7 +18,7 @@
 #include <string_view>
 #include <vector>
 
-namespace raceway::io {
+namespace raceway::config {
 namespace {
 
 using units::Dimension;
@@ -506,4 +506,4 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
           axis};
 }
 
-}  // namespace raceway::io
+}  // namespace raceway::config

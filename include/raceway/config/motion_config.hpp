@@ -20,11 +20,11 @@
 // the chosen type are errors.
 #pragma once
 
-#include "raceway/io/table_reader.hpp"
+#include "raceway/config/table_reader.hpp"
 #include "raceway/model/base_excitation.hpp"
 #include "raceway/model/speed_profile.hpp"
 
-namespace raceway::io {
+namespace raceway::config {
 
 /// Read a [body.speed] table (calls table.finish()).
 model::SpeedProfile read_speed_profile(TableReader& table);
@@ -40,4 +40,4 @@ struct ExcitationSpec {
 /// the run.
 ExcitationSpec read_excitation(TableReader& table, double duration, double sample_rate);
 
-}  // namespace raceway::io
+}  // namespace raceway::config

@@ -1,4 +1,4 @@
-#include "raceway/io/table_reader.hpp"
+#include "raceway/config/table_reader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <vector>
 
-namespace raceway::io {
+namespace raceway::config {
 namespace {
 
 // Levenshtein distance, case-insensitive (keys are short: the quadratic cost is irrelevant).
@@ -357,4 +357,4 @@ void TableReader::finish(std::initializer_list<std::string_view> also_valid) con
   }
 }
 
-}  // namespace raceway::io
+}  // namespace raceway::config

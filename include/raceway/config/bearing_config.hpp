@@ -12,11 +12,11 @@
 #include <string_view>
 #include <vector>
 
+#include "raceway/config/table_reader.hpp"
 #include "raceway/geometry/bearing_geometry.hpp"
-#include "raceway/io/table_reader.hpp"
 #include "raceway/surface/surface_model.hpp"
 
-namespace raceway::io {
+namespace raceway::config {
 
 /// A list of named bearings (the shipped data/catalogue.toml, compiled into the library).
 class Catalogue {
@@ -41,7 +41,7 @@ class Catalogue {
 /// Read and validate one bearing table. `root_material` is a top-level [material] table of the
 /// same file, used when the bearing has no material of its own (nullptr when absent). With
 /// `defects`, the table may also hold `load_line` and a `[[...defect]]` list (statics cases;
-/// io/defect_config.hpp), read into *defects after the geometry has been checked.
+/// config/defect_config.hpp), read into *defects after the geometry has been checked.
 geometry::BearingGeometry read_bearing(TableReader& bearing, const Catalogue& catalogue,
                                        TableReader* root_material = nullptr,
                                        surface::DefectSet* defects = nullptr);
@@ -56,4 +56,4 @@ geometry::BearingGeometry read_bearing_from_case(TableReader& root, const Catalo
 geometry::BearingGeometry resolve_bearing(std::string_view name_or_path,
                                           const Catalogue& catalogue = Catalogue::builtin());
 
-}  // namespace raceway::io
+}  // namespace raceway::config

@@ -1,4 +1,4 @@
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/bearing_config.hpp"
 
 #include <fmt/core.h>
 
@@ -7,9 +7,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "raceway/io/defect_config.hpp"
+#include "raceway/config/defect_config.hpp"
 
-namespace raceway::io {
+namespace raceway::config {
 
 extern const std::string_view catalogue_text;  // generated from data/catalogue.toml
 
@@ -308,4 +308,4 @@ BearingGeometry resolve_bearing(std::string_view name_or_path, const Catalogue& 
   return bearing;
 }
 
-}  // namespace raceway::io
+}  // namespace raceway::config

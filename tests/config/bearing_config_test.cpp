@@ -1,4 +1,4 @@
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/bearing_config.hpp"
 
 #include <fmt/core.h>
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-namespace raceway::io {
+namespace raceway::config {
 namespace {
 
 using geometry::BearingType;
@@ -275,4 +275,4 @@ TEST(Catalogue, EntriesNeedNameAndSourceAndNoDuplicates) {
 }
 
 }  // namespace
-}  // namespace raceway::io
+}  // namespace raceway::config

@@ -1,4 +1,4 @@
-#include "raceway/io/case_config.hpp"
+#include "raceway/config/case_config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include "raceway/core/error.hpp"
 #include "raceway/statics/bearing_set.hpp"
 
-namespace raceway::io {
+namespace raceway::config {
 namespace {
 
 std::string example(const std::string& name) {
@@ -137,4 +137,4 @@ TEST(CaseConfig, FixedStepOnlyForRk4) {
 }
 
 }  // namespace
-}  // namespace raceway::io
+}  // namespace raceway::config

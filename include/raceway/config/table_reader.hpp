@@ -18,7 +18,7 @@
 #include "raceway/core/error.hpp"
 #include "raceway/core/units.hpp"
 
-namespace raceway::io {
+namespace raceway::config {
 
 /// Parse a TOML file. Syntax errors become InputError with the file and line; a missing file
 /// says so.
@@ -102,4 +102,4 @@ class TableReader {
   std::set<std::string> read_;
 };
 
-}  // namespace raceway::io
+}  // namespace raceway::config

@@ -1,4 +1,4 @@
-#include "raceway/io/defect_config.hpp"
+#include "raceway/config/defect_config.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace raceway::io {
+namespace raceway::config {
 namespace {
 
 using units::Dimension;
@@ -340,4 +340,4 @@ toml::array defects_to_toml(const surface::DefectSet& d) {
   return out;
 }
 
-}  // namespace raceway::io
+}  // namespace raceway::config

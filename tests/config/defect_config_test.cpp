@@ -1,17 +1,17 @@
 // Defects in case files: every kind read into the surface layer's DefectSet in SI, the resolved
 // configuration reading back to the same defects (random waviness included), and bad input
 // rejected with the file, key and what is valid.
-#include "raceway/io/defect_config.hpp"
+#include "raceway/config/defect_config.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
+#include "raceway/config/case_config.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/io/case_config.hpp"
 
-namespace raceway::io {
+namespace raceway::config {
 namespace {
 
 std::string case_with(const std::string& defects, const std::string& bearing_type = "ball") {
@@ -158,4 +158,4 @@ TEST(DefectConfig, RejectsBadInputNamingKeyAndValid) {
 }
 
 }  // namespace
-}  // namespace raceway::io
+}  // namespace raceway::config

@@ -1,5 +1,5 @@
 // [body.speed] and [excitation] tables: units into SI, defaults, and one message per rule.
-#include "raceway/io/motion_config.hpp"
+#include "raceway/config/motion_config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <numbers>
 #include <string>
 
-namespace raceway::io {
+namespace raceway::config {
 namespace {
 
 constexpr double kG = 9.80665;
@@ -321,4 +321,4 @@ TEST_F(MotionConfigFile, Errors) {
 }
 
 }  // namespace
-}  // namespace raceway::io
+}  // namespace raceway::config

@@ -1,4 +1,4 @@
-#include "raceway/io/case_config.hpp"
+#include "raceway/config/case_config.hpp"
 
 #include <fmt/core.h>
 
@@ -9,15 +9,15 @@
 #include <map>
 #include <sstream>
 
+#include "raceway/config/bearing_config.hpp"
+#include "raceway/config/defect_config.hpp"
+#include "raceway/config/motion_config.hpp"
+#include "raceway/config/table_reader.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/io/bearing_config.hpp"
-#include "raceway/io/defect_config.hpp"
-#include "raceway/io/motion_config.hpp"
-#include "raceway/io/table_reader.hpp"
 #include "raceway/kinematics/frequencies.hpp"
 #include "raceway/statics/bearing_set.hpp"
 
-namespace raceway::io {
+namespace raceway::config {
 namespace {
 
 using units::Dimension;
@@ -537,9 +537,9 @@ Case read_case(const std::string& path, const CaseOverrides& overrides) {
   return read_case_text(text.str(), path, overrides);
 }
 
-}  // namespace raceway::io
+}  // namespace raceway::config
 
-namespace raceway::io {
+namespace raceway::config {
 namespace {
 
 toml::array numbers(std::initializer_list<double> values) {
@@ -675,4 +675,4 @@ std::string resolved_config(const Case& c) {
   return out.str();
 }
 
-}  // namespace raceway::io
+}  // namespace raceway::config

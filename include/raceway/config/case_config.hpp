@@ -3,7 +3,7 @@
 // unit and default: docs/case_file.md.
 //
 // Everything is validated before any computation; each error names the file, line, key, value
-// and what would be valid (io::TableReader).
+// and what would be valid (config::TableReader).
 #pragma once
 
 #include <array>
@@ -14,7 +14,7 @@
 #include "raceway/model/system.hpp"
 #include "raceway/solver/integrator.hpp"
 
-namespace raceway::io {
+namespace raceway::config {
 
 enum class InitialState {
   equilibrium,  ///< static equilibrium under gravity, preload and constant loads (default)
@@ -56,4 +56,4 @@ std::string resolved_config(const Case& c);
 Case read_case_text(const std::string& text, const std::string& origin,
                     const CaseOverrides& overrides = {});
 
-}  // namespace raceway::io
+}  // namespace raceway::config

@@ -13,11 +13,11 @@
 
 #include <toml++/toml.h>
 
+#include "raceway/config/table_reader.hpp"
 #include "raceway/geometry/bearing_geometry.hpp"
-#include "raceway/io/table_reader.hpp"
 #include "raceway/surface/surface_model.hpp"
 
-namespace raceway::io {
+namespace raceway::config {
 
 /// The `defect` list of `owner` (absent = no defects). `load_line` [rad] is the azimuth outer
 /// race pit locations are measured from (the owner's `load_line` key, read by the caller).
@@ -29,4 +29,4 @@ surface::DefectSet read_defects(TableReader& owner, const geometry::BearingGeome
 /// the same DefectSet. For the resolved configuration stored in results.
 toml::array defects_to_toml(const surface::DefectSet& defects);
 
-}  // namespace raceway::io
+}  // namespace raceway::config
