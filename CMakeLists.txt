@@ -24,6 +24,13 @@ if(RACEWAY_SANITIZE)
 endif()
 
 find_package(tomlplusplus REQUIRED)
+# toml++ in its non-header-only mode (TOML_HEADER_ONLY=0 wherever it is included), compiled once
+# in src/config/toml_implementation.cpp. Only the package's headers are used, so the build is the
+# same whether the package ships a compiled library (Debian's libtomlplusplus.so) or headers only.
+get_target_property(RACEWAY_TOML_INCLUDE_DIRS tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+add_library(raceway_toml INTERFACE)
+target_include_directories(raceway_toml SYSTEM INTERFACE ${RACEWAY_TOML_INCLUDE_DIRS})
+target_compile_definitions(raceway_toml INTERFACE TOML_HEADER_ONLY=0)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -54,7 +61,7 @@ file(GLOB_RECURSE RACEWAY_LIBRARY_SOURCES CONFIGURE_DEPENDS
 add_library(raceway STATIC ${RACEWAY_LIBRARY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/catalogue_text.cpp)
 target_include_directories(raceway PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(raceway PRIVATE ${RACEWAY_WARNINGS})
-target_link_libraries(raceway PUBLIC tomlplusplus::tomlplusplus Eigen3::Eigen fmt::fmt)
+target_link_libraries(raceway PUBLIC raceway_toml Eigen3::Eigen fmt::fmt)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/hdf5.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/sundials.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/fftw3.cmake)
