@@ -11,12 +11,12 @@
 #include <string>
 
 #include "raceway/sweep/executor.hpp"
-#include "raceway/sweep/sweep_spec.hpp"
+#include "raceway/sweep/sweep_plan.hpp"
 
 namespace {
 
-const raceway::sweep::SweepPlan& bench_plan() {
-  static const raceway::sweep::SweepPlan plan = raceway::sweep::read_sweep_text(
+const raceway::config::SweepPlan& bench_plan() {
+  static const raceway::config::SweepPlan plan = raceway::sweep::read_sweep_text(
       std::string("[sweep]\nbase = \"") + RACEWAY_SOURCE_DIR + R"(/examples/thesis_2dof.toml"
 [[sweep.axis]]
 key = "simulation.duration"

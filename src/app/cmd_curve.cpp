@@ -10,8 +10,8 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "raceway/config/static_case.hpp"
 #include "raceway/core/error.hpp"
-#include "static_case.hpp"
 
 namespace raceway::app {
 namespace {
@@ -100,7 +100,7 @@ void add_curve_command(CLI::App& app) {
       throw InputError({"<command line>", 0}, "--points", "\"" + o.points + "\"",
                        "not a usable number of curve points", "an integer from 2 to 100000");
     }
-    const StaticCase c = read_static_case(o.file, false);
+    const config::StaticCase c = config::read_static_case(o.file, false);
     if (c.spec.arrangement == statics::Arrangement::single) {
       const auto type = c.spec.bearings[0].type;
       if (type == geometry::BearingType::cylindrical_roller) {
@@ -116,7 +116,7 @@ void add_curve_command(CLI::App& app) {
                          "loads >= 0, or a preloaded pair in a [set]");
       }
     }
-    const statics::BearingSetModel model = compile_case(c);
+    const statics::BearingSetModel model = config::compile_static_case(c);
     const statics::AxialCurve curve = statics::axial_curve(model, from, to, points);
     if (!o.output.empty()) write_csv(o.output, curve);
 

@@ -8,8 +8,8 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "raceway/bearing/element_results.hpp"
+#include "raceway/config/static_case.hpp"
 #include "raceway/core/error.hpp"
-#include "static_case.hpp"
 
 namespace raceway::app {
 namespace {
@@ -55,8 +55,8 @@ void add_static_command(CLI::App& app) {
       ->required();
   cmd->add_flag("--json", o.json, "Print JSON (SI units)");
   cmd->callback([] {
-    const StaticCase c = read_static_case(o.file, true);
-    const statics::BearingSetModel model = compile_case(c);
+    const config::StaticCase c = config::read_static_case(o.file, true);
+    const statics::BearingSetModel model = config::compile_static_case(c);
     const statics::SetEquilibrium e = statics::solve(model, c.load_case);
 
     std::vector<BearingReport> reports;

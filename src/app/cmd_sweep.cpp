@@ -10,12 +10,12 @@
 #include "commands.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/sweep/executor.hpp"
-#include "raceway/sweep/sweep_spec.hpp"
+#include "raceway/sweep/sweep_plan.hpp"
 
 namespace raceway::app {
 namespace {
 
-sweep::SweepSummary run_sweep(const sweep::SweepPlan& plan, const std::string& output,
+sweep::SweepSummary run_sweep(const config::SweepPlan& plan, const std::string& output,
                               const sweep::SweepOptions& options) {
   // ---- MPI executor hook ----------------------------------------------------------------
   // A build with RACEWAY_WITH_MPI (cmake/mpi.cmake) adds src/sweep/mpi_executor.cpp and decides
@@ -65,7 +65,7 @@ void add_sweep_command(CLI::App& app) {
       throw InputError({"<command line>", 0}, "--jobs", std::to_string(o.jobs),
                        "negative number of workers", "an integer >= 1 (0 = all cores)");
     }
-    const sweep::SweepPlan plan = sweep::read_sweep(o.sweep_file);
+    const config::SweepPlan plan = sweep::read_sweep(o.sweep_file);
     sweep::SweepOptions options;
     options.jobs =
         o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -56,15 +56,15 @@ double mean_ring_hz(const model::System& system, int body, const std::vector<dou
   return sum / static_cast<double>(times.size()) / (2.0 * kPi);
 }
 
-double family_frequency(Family family, const kinematics::DefectFrequencies& f) {
+double family_frequency(config::Family family, const kinematics::DefectFrequencies& f) {
   switch (family) {
-    case Family::f_shaft: return std::abs(f.inner_ring - f.outer_ring);
-    case Family::ftf: return f.ftf;
-    case Family::bpfo: return f.bpfo;
-    case Family::bpfi: return f.bpfi;
-    case Family::bsf: return f.bsf;
-    case Family::element_defect: return f.element_defect;
-    case Family::none: break;
+    case config::Family::f_shaft: return std::abs(f.inner_ring - f.outer_ring);
+    case config::Family::ftf: return f.ftf;
+    case config::Family::bpfo: return f.bpfo;
+    case config::Family::bpfi: return f.bpfi;
+    case config::Family::bsf: return f.bsf;
+    case config::Family::element_defect: return f.element_defect;
+    case config::Family::none: break;
   }
   return 0.0;
 }
@@ -159,7 +159,7 @@ struct Reader {
 
 }  // namespace
 
-CaseResult run_case(const SweepPlan& plan, std::size_t index) {
+CaseResult run_case(const config::SweepPlan& plan, std::size_t index) {
   const auto start = std::chrono::steady_clock::now();
   CaseResult result;
   result.index = index;
@@ -181,12 +181,12 @@ CaseResult run_case(const SweepPlan& plan, std::size_t index) {
     };
     std::vector<std::vector<std::size_t>> output_columns(plan.outputs.size());
     for (std::size_t k = 0; k < plan.outputs.size(); ++k) {
-      const OutputSpec& o = plan.outputs[k];
+      const config::OutputSpec& o = plan.outputs[k];
       switch (o.type) {
-        case OutputType::max_element_load:
+        case config::OutputType::max_element_load:
           output_columns[k] = {keep(o.bearing + ".max_element_load")};
           break;
-        case OutputType::max_pressure:
+        case config::OutputType::max_pressure:
           output_columns[k] = {keep(o.bearing + ".max_pressure.inner"),
                                keep(o.bearing + ".max_pressure.outer")};
           break;
@@ -194,7 +194,7 @@ CaseResult run_case(const SweepPlan& plan, std::size_t index) {
       }
     }
     std::vector<std::size_t> record_columns;
-    for (const RecordedSignal& s : plan.record) record_columns.push_back(keep(s.name));
+    for (const config::RecordedSignal& s : plan.record) record_columns.push_back(keep(s.name));
 
     std::vector<double> times;
     std::vector<std::vector<double>> columns(kept.size());
@@ -229,7 +229,7 @@ CaseResult run_case(const SweepPlan& plan, std::size_t index) {
 
     std::vector<double> outputs(plan.outputs.size(), kNaN);
     for (std::size_t k = 0; k < plan.outputs.size(); ++k) {
-      const OutputSpec& o = plan.outputs[k];
+      const config::OutputSpec& o = plan.outputs[k];
       // The window: samples at t >= skip (a 1e-9 s margin for the rounding of k·Δt).
       const std::size_t first = static_cast<std::size_t>(
           std::lower_bound(times.begin(), times.end(), o.skip - 1e-9) - times.begin());
@@ -237,7 +237,7 @@ CaseResult run_case(const SweepPlan& plan, std::size_t index) {
       const std::span<const double> x(columns[output_columns[k][0]].data() + first,
                                       times.size() - first);
       switch (o.type) {
-        case OutputType::rms: {
+        case config::OutputType::rms: {
           // Two passes: the mean first, so that a large static offset (gravity sag) does not
           // cancel the digits of a small vibration as Σx² − n·mean² would.
           double mean = 0.0;
@@ -248,25 +248,25 @@ CaseResult run_case(const SweepPlan& plan, std::size_t index) {
           outputs[k] = std::sqrt(sum / static_cast<double>(x.size()));
           break;
         }
-        case OutputType::peak_to_peak: {
+        case config::OutputType::peak_to_peak: {
           const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
           outputs[k] = *hi - *lo;
           break;
         }
-        case OutputType::max:
-        case OutputType::max_element_load:
+        case config::OutputType::max:
+        case config::OutputType::max_element_load:
           outputs[k] = *std::max_element(x.begin(), x.end());
           break;
-        case OutputType::max_pressure: {
+        case config::OutputType::max_pressure: {
           const std::span<const double> outer(columns[output_columns[k][1]].data() + first,
                                               times.size() - first);
           outputs[k] = std::max(*std::max_element(x.begin(), x.end()),
                                 *std::max_element(outer.begin(), outer.end()));
           break;
         }
-        case OutputType::amplitude: {
+        case config::OutputType::amplitude: {
           double frequency = o.frequency;
-          if (o.family != Family::none) {
+          if (o.family != config::Family::none) {
             const auto& b = c.system.bearings[bearing_index(c.system, o.bearing)];
             const std::vector<double> window(times.begin() + static_cast<std::ptrdiff_t>(first),
                                              times.end());
@@ -319,7 +319,7 @@ std::string encode(const CaseResult& r) {
   }
   out += escape(r.message);
   out += ' ';
-  out += fmt::format("{:016x}", fnv1a(out));
+  out += fmt::format("{:016x}", config::fnv1a(out));
   return out;
 }
 
@@ -329,7 +329,7 @@ CaseResult decode(const std::string& line) {
     throw std::invalid_argument("not an encoded case result");
   }
   const std::string_view body(line.data(), last + 1);
-  if (line.substr(last + 1) != fmt::format("{:016x}", fnv1a(body))) {
+  if (line.substr(last + 1) != fmt::format("{:016x}", config::fnv1a(body))) {
     throw std::invalid_argument("checksum mismatch (a torn or corrupted line)");
   }
   Reader in{body.substr(2)};

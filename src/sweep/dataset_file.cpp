@@ -217,22 +217,23 @@ void read_attributes(const Check& check, hid_t object, DatasetContents& out) {
 // What the file holds and how to load it, as text in the file itself (issue 7: "a manifest that
 // says how to load it from Python and MATLAB"): every dataset by path with its unit, then a
 // loading snippet for each. docs/dataset.md says the same at length.
-static std::string manifest(const SweepPlan& plan) {
+static std::string manifest(const config::SweepPlan& plan) {
   std::string m = fmt::format(
       "Raceway sweep dataset: {} cases of {} ({}).\n"
       "/cases/status int8 [cases]: 0 not run, 1 ok, 2 failed; /cases/message, /cases/case_text "
       "(the case TOML, runnable with `raceway run`), /cases/wall_seconds [s].\n",
       plan.case_count, plan.path, plan.combination);
-  for (const ParameterColumn& p : plan.parameters) {
+  for (const config::ParameterColumn& p : plan.parameters) {
     m += p.numeric ? fmt::format("/parameters/{} float64 [cases], unit \"{}\"\n", p.key, p.unit)
                    : fmt::format("/parameters/{} string [cases], TOML text of the value\n", p.key);
   }
-  for (const LabelColumn& l : plan.labels) m += fmt::format("/labels/{} string [cases]\n", l.name);
-  for (const OutputSpec& o : plan.outputs) {
+  for (const config::LabelColumn& l : plan.labels)
+    m += fmt::format("/labels/{} string [cases]\n", l.name);
+  for (const config::OutputSpec& o : plan.outputs) {
     m += fmt::format("/outputs/{} float64 [cases], unit \"{}\", NaN where not run or failed: {}\n",
                      o.name, o.unit, o.description);
   }
-  for (const RecordedSignal& r : plan.record) {
+  for (const config::RecordedSignal& r : plan.record) {
     m += fmt::format("/signals/{} float64 [cases, {}] at {} Hz, unit \"{}\"\n", r.name,
                      plan.record_samples, plan.record_sample_rate, r.unit);
   }
@@ -254,8 +255,8 @@ static std::string manifest(const SweepPlan& plan) {
   return m;
 }
 
-void write_dataset(const SweepPlan& plan, const std::vector<std::optional<CaseResult>>& results,
-                   const std::string& path) {
+void write_dataset(const config::SweepPlan& plan,
+                   const std::vector<std::optional<CaseResult>>& results, const std::string& path) {
   const std::string partial = path + ".partial";
   const Check check{partial};
   const std::size_t n = plan.case_count;
@@ -288,7 +289,7 @@ void write_dataset(const SweepPlan& plan, const std::vector<std::optional<CaseRe
             : fmt::format("partial: {} of {} cases done ({} failed)", done, n, failed));
 
     const Handle parameters = group(check, root, "parameters");
-    for (const ParameterColumn& p : plan.parameters) {
+    for (const config::ParameterColumn& p : plan.parameters) {
       if (p.numeric) {
         const Handle d = numbers(check, parameters.get(), p.key, p.numbers);
         text_attribute(check, d.get(), "unit", p.unit);
@@ -297,7 +298,7 @@ void write_dataset(const SweepPlan& plan, const std::vector<std::optional<CaseRe
       }
     }
     const Handle labels = group(check, root, "labels");
-    for (const LabelColumn& l : plan.labels) texts(check, labels.get(), l.name, l.values);
+    for (const config::LabelColumn& l : plan.labels) texts(check, labels.get(), l.name, l.values);
 
     const Handle outputs = group(check, root, "outputs");
     for (std::size_t k = 0; k < plan.outputs.size(); ++k) {
@@ -448,11 +449,11 @@ DatasetContents read_dataset(const std::string& path) {
   return out;
 }
 
-std::string journal_header(const SweepPlan& plan) {
+std::string journal_header(const config::SweepPlan& plan) {
   return fmt::format("raceway-sweep-journal 1 {:016x} {}", plan.hash, plan.case_count);
 }
 
-DatasetStore::DatasetStore(const SweepPlan& plan, std::string output, bool restart)
+DatasetStore::DatasetStore(const config::SweepPlan& plan, std::string output, bool restart)
     : plan_(&plan),
       output_(std::move(output)),
       journal_path_(output_ + ".journal"),

@@ -16,7 +16,7 @@
 
 namespace raceway::sweep {
 
-SweepSummary run_local(const SweepPlan& plan, const std::string& output,
+SweepSummary run_local(const config::SweepPlan& plan, const std::string& output,
                        const SweepOptions& options) {
   DatasetStore store(plan, output, options.restart);
   const std::vector<std::size_t> pending = store.pending();

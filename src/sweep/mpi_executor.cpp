@@ -32,8 +32,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "raceway/config/sweep_file.hpp"
 #include "raceway/sweep/executor.hpp"
-#include "raceway/sweep/sweep_spec.hpp"
 
 #ifdef RACEWAY_WITH_MPI
 
@@ -135,7 +135,7 @@ MPI_Status wait_for_message() {
   }
 }
 
-SweepSummary coordinate(const SweepPlan& plan, const std::string& output,
+SweepSummary coordinate(const config::SweepPlan& plan, const std::string& output,
                         const SweepOptions& options, int ranks) {
   std::exception_ptr first_error;
   auto fail = [&](std::exception_ptr error) {
@@ -244,7 +244,7 @@ SweepSummary coordinate(const SweepPlan& plan, const std::string& output,
   return summary;
 }
 
-void work(const SweepPlan& plan) {
+void work(const config::SweepPlan& plan) {
   const std::uint64_t hash = plan.hash;
   MPI_Send(&hash, static_cast<int>(sizeof hash), MPI_CHAR, coordinator, tag_ready, MPI_COMM_WORLD);
   for (;;) {
@@ -277,7 +277,7 @@ void work(const SweepPlan& plan) {
 
 }  // namespace
 
-SweepSummary run_mpi(const SweepPlan& plan, const std::string& output,
+SweepSummary run_mpi(const config::SweepPlan& plan, const std::string& output,
                      const SweepOptions& options) {
   const MpiSession session;
   if (session.size() == 1) return run_local(plan, output, options);
@@ -292,7 +292,7 @@ SweepSummary run_mpi(const SweepPlan& plan, const std::string& output,
 
 namespace raceway::sweep {
 
-SweepSummary run_mpi(const SweepPlan& plan, const std::string&, const SweepOptions&) {
+SweepSummary run_mpi(const config::SweepPlan& plan, const std::string&, const SweepOptions&) {
   throw std::runtime_error("raceway was built without MPI, so it cannot run " + plan.path +
                            " on MPI ranks: install libopenmpi-dev (scripts/setup.sh) and "
                            "rebuild, or run the sweep on local threads (--jobs N)");

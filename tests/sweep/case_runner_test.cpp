@@ -13,13 +13,14 @@
 #include "raceway/core/error.hpp"
 #include "raceway/core/units.hpp"
 #include "raceway/kinematics/frequencies.hpp"
+#include "raceway/sweep/sweep_plan.hpp"
 
 namespace raceway::test {
 namespace {
 
 const std::string kSource = RACEWAY_SOURCE_DIR;
 
-sweep::SweepPlan plan_of(const std::string& text) {
+config::SweepPlan plan_of(const std::string& text) {
   return sweep::read_sweep_text(text, "case_runner_test.toml");
 }
 

@@ -12,6 +12,7 @@
 
 #include "raceway/core/error.hpp"
 #include "raceway/sweep/executor.hpp"
+#include "raceway/sweep/sweep_plan.hpp"
 #include "support/scratch_directory.hpp"
 
 namespace raceway::test {

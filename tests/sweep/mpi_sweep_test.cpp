@@ -22,7 +22,7 @@
 #include "app/cli_runner.hpp"
 #include "raceway/sweep/case_runner.hpp"
 #include "raceway/sweep/dataset_file.hpp"
-#include "raceway/sweep/sweep_spec.hpp"
+#include "raceway/sweep/sweep_plan.hpp"
 #include "support/scratch_directory.hpp"
 
 namespace raceway::test {
@@ -191,7 +191,7 @@ TEST(MpiSweep, ResumesFromTheJournal) {
                                    quoted(dir.file("serial.h5")) + " --jobs 1 --quiet");
   ASSERT_EQ(serial.exit_code, 0) << serial.err;
 
-  const sweep::SweepPlan plan = sweep::read_sweep(sweep.sweep_path);
+  const config::SweepPlan plan = sweep::read_sweep(sweep.sweep_path);
   const std::string out = dir.file("resumed.h5");
   {
     std::ofstream journal(out + ".journal", std::ios::binary);

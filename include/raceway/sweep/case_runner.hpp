@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "raceway/sweep/sweep_spec.hpp"
+#include "raceway/config/sweep_file.hpp"
 
 namespace raceway::sweep {
 
@@ -23,7 +23,7 @@ struct CaseResult {
 /// Run case `index` of the plan. Never throws for a bad or diverging case: an InputError or
 /// ComputeError of the case, or a solver Outcome that did not complete, makes ok = false with the
 /// message (outputs NaN; recorded signals keep what was recorded, NaN after it).
-CaseResult run_case(const SweepPlan& plan, std::size_t index);
+CaseResult run_case(const config::SweepPlan& plan, std::size_t index);
 
 /// One line (no '\n'), lossless: doubles in shortest round-trip form, the message escaped, a
 /// checksum at the end so that a torn or corrupted line is recognised.

@@ -32,8 +32,8 @@
 #include <string>
 #include <vector>
 
+#include "raceway/config/sweep_file.hpp"
 #include "raceway/sweep/case_runner.hpp"
-#include "raceway/sweep/sweep_spec.hpp"
 
 namespace raceway::sweep {
 
@@ -42,8 +42,8 @@ enum CaseStatus : std::int8_t { status_not_run = 0, status_ok = 1, status_failed
 
 /// Write the snapshot of `results` (indexed by case, nullopt = not run) to `path` via
 /// path + ".partial", fsync and rename. std::runtime_error naming the file on an I/O failure.
-void write_dataset(const SweepPlan& plan, const std::vector<std::optional<CaseResult>>& results,
-                   const std::string& path);
+void write_dataset(const config::SweepPlan& plan,
+                   const std::vector<std::optional<CaseResult>>& results, const std::string& path);
 
 /// A dataset read back (tests, tools).
 struct DatasetContents {
@@ -70,7 +70,7 @@ class DatasetStore {
  public:
   /// Opens (or, with restart or when absent, creates) OUTPUT.journal and writes a first snapshot.
   /// raceway::InputError when the journal is from another sweep (unless restart) or corrupt.
-  DatasetStore(const SweepPlan& plan, std::string output, bool restart);
+  DatasetStore(const config::SweepPlan& plan, std::string output, bool restart);
   DatasetStore(const DatasetStore&) = delete;
   DatasetStore& operator=(const DatasetStore&) = delete;
 
@@ -93,7 +93,7 @@ class DatasetStore {
   static constexpr double kSnapshotSeconds = 30.0;
 
  private:
-  const SweepPlan* plan_;
+  const config::SweepPlan* plan_;
   std::string output_;
   std::string journal_path_;
   int journal_fd_ = -1;
@@ -106,6 +106,6 @@ class DatasetStore {
 };
 
 /// The journal header line of a plan (without '\n').
-std::string journal_header(const SweepPlan& plan);
+std::string journal_header(const config::SweepPlan& plan);
 
 }  // namespace raceway::sweep

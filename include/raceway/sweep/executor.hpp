@@ -6,9 +6,11 @@
 
 #include <string>
 
-namespace raceway::sweep {
-
+namespace raceway::config {
 struct SweepPlan;
+}  // namespace raceway::config
+
+namespace raceway::sweep {
 
 /// Command-line options of `raceway sweep`.
 struct SweepOptions {
@@ -31,12 +33,13 @@ struct SweepSummary {
 /// Run every case not yet in OUTPUT.journal on `options.jobs` threads of this process; the
 /// final OUTPUT is written with complete = 1 and the journal removed. InputError when the
 /// journal belongs to another sweep file (unless options.restart).
-SweepSummary run_local(const SweepPlan& plan, const std::string& output,
+SweepSummary run_local(const config::SweepPlan& plan, const std::string& output,
                        const SweepOptions& options);
 
 /// Same on the ranks of MPI_COMM_WORLD: rank 0 hands out case indices dynamically and owns the
 /// journal and the dataset; other ranks call run_case and send encode(result). Returns the
 /// summary on rank 0 (a default summary on the other ranks).
-SweepSummary run_mpi(const SweepPlan& plan, const std::string& output, const SweepOptions& options);
+SweepSummary run_mpi(const config::SweepPlan& plan, const std::string& output,
+                     const SweepOptions& options);
 
 }  // namespace raceway::sweep

@@ -7,7 +7,7 @@
 
 #include "raceway/statics/bearing_set.hpp"
 
-namespace raceway::app {
+namespace raceway::config {
 
 struct StaticCase {
   std::string file;
@@ -23,6 +23,6 @@ struct StaticCase {
 StaticCase read_static_case(const std::string& path, bool need_conditions);
 
 /// Compile the set, turning a physically impossible request into an InputError / ComputeError.
-statics::BearingSetModel compile_case(const StaticCase& c);
+statics::BearingSetModel compile_static_case(const StaticCase& c);
 
-}  // namespace raceway::app
+}  // namespace raceway::config

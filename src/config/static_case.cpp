@@ -1,6 +1,6 @@
 // Statics case files: [bearing] or [[bearing]] ×2, [set] (+ [set.snubber]), [load],
 // [displacement], [analysis]. Every rule here has a CLI test (tests/app/static_cli_test.cpp).
-#include "static_case.hpp"
+#include "raceway/config/static_case.hpp"
 
 #include <fmt/core.h>
 
@@ -12,7 +12,7 @@
 #include "raceway/config/table_reader.hpp"
 #include "raceway/core/error.hpp"
 
-namespace raceway::app {
+namespace raceway::config {
 namespace {
 
 using units::Dimension;
@@ -20,7 +20,7 @@ using units::Dimension;
 constexpr const char* kLoadKeys[5] = {"radial_x", "radial_y", "axial", "moment_x", "moment_y"};
 constexpr const char* kDisplacementKeys[5] = {"x", "y", "z", "theta_x", "theta_y"};
 
-void read_analysis(config::TableReader& t, bearing::ModelOptions& options) {
+void read_analysis(TableReader& t, bearing::ModelOptions& options) {
   if (const auto k = t.optional_choice("contact_stiffness", {"actual_angle", "free_angle"})) {
     options.stiffness_angle =
         *k == "free_angle" ? bearing::StiffnessAngle::free : bearing::StiffnessAngle::actual;
@@ -42,7 +42,7 @@ void read_analysis(config::TableReader& t, bearing::ModelOptions& options) {
   t.finish();
 }
 
-void read_set(config::TableReader& t, statics::BearingSetSpec& spec) {
+void read_set(TableReader& t, statics::BearingSetSpec& spec) {
   const std::string arrangement = t.choice("arrangement", {"DB", "DF", "DT"});
   spec.arrangement = arrangement == "DB"   ? statics::Arrangement::back_to_back
                      : arrangement == "DF" ? statics::Arrangement::face_to_face
@@ -150,9 +150,9 @@ void read_set(config::TableReader& t, statics::BearingSetSpec& spec) {
 StaticCase read_static_case(const std::string& path, bool need_conditions) {
   StaticCase c;
   c.file = path;
-  const toml::table root_table = config::parse_toml_file(path);
-  config::TableReader root(root_table, path, "");
-  const auto& catalogue = config::Catalogue::builtin();
+  const toml::table root_table = parse_toml_file(path);
+  TableReader root(root_table, path, "");
+  const auto& catalogue = Catalogue::builtin();
 
   // Bearings: one [bearing] table, or an array of two [[bearing]] tables for a set.
   std::vector<int> bearing_lines;
@@ -172,16 +172,16 @@ StaticCase read_static_case(const std::string& path, bool need_conditions) {
                          fmt::format("bearing[{}]", i), "", "expected a table",
                          "a [[bearing]] table");
       }
-      config::TableReader table(*entry, path, fmt::format("bearing[{}]", i));
+      TableReader table(*entry, path, fmt::format("bearing[{}]", i));
       surface::DefectSet defects;
       c.spec.bearings.push_back(
-          config::read_bearing(table, catalogue, material ? &*material : nullptr, &defects));
+          read_bearing(table, catalogue, material ? &*material : nullptr, &defects));
       c.spec.defects.push_back(std::move(defects));
       bearing_lines.push_back(static_cast<int>(entry->source().begin.line));
     }
   } else {
     surface::DefectSet defects;
-    c.spec.bearings.push_back(config::read_bearing_from_case(root, catalogue, &defects));
+    c.spec.bearings.push_back(read_bearing_from_case(root, catalogue, &defects));
     c.spec.defects.push_back(std::move(defects));
   }
 
@@ -273,7 +273,7 @@ StaticCase read_static_case(const std::string& path, bool need_conditions) {
   return c;
 }
 
-statics::BearingSetModel compile_case(const StaticCase& c) {
+statics::BearingSetModel compile_static_case(const StaticCase& c) {
   try {
     return statics::compile_set(c.spec);
   } catch (const std::invalid_argument& error) {
@@ -282,4 +282,4 @@ statics::BearingSetModel compile_case(const StaticCase& c) {
   }
 }
 
-}  // namespace raceway::app
+}  // namespace raceway::config

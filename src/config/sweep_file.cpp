@@ -1,4 +1,4 @@
-#include "raceway/sweep/sweep_spec.hpp"
+#include "raceway/config/sweep_file.hpp"
 
 #include <fmt/core.h>
 
@@ -15,9 +15,8 @@
 #include "raceway/config/case_config.hpp"
 #include "raceway/config/table_reader.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/run/run_case.hpp"
 
-namespace raceway::sweep {
+namespace raceway::config {
 namespace {
 
 // More cases than this is a typo in a count, not a study (1e7 cases of 1 ms each is 3 hours).
@@ -215,7 +214,7 @@ struct RangeSpec {
   std::size_t count = 0;
 };
 
-RangeSpec read_range(config::TableReader& axis, const toml::table& raw, const std::string& kind) {
+RangeSpec read_range(TableReader& axis, const toml::table& raw, const std::string& kind) {
   axis.accept(kind);
   const toml::array* a = raw.get(kind)->as_array();
   const std::string valid =
@@ -311,23 +310,6 @@ std::uint64_t fnv1a(std::string_view bytes, std::uint64_t seed) {
   return h;
 }
 
-std::string SweepPlan::case_text(std::size_t index) const {
-  if (index < case_texts.size()) return case_texts[index];
-  toml::table table = *base;
-  for (std::size_t a = 0; a < axes.size(); ++a) {
-    const toml::node& value = *axes[a].values.get(value_index[index][a]);
-    const std::string problem = apply_override(table, axes[a].path, value);
-    if (!problem.empty()) {
-      throw InputError({path, 0}, axes[a].key, node_toml(value),
-                       fmt::format("in {}: {}", case_description(index), problem));
-    }
-  }
-  std::ostringstream out;
-  out << "# " << case_description(index) << " of sweep " << path << "\n";
-  out << table << "\n";
-  return out.str();
-}
-
 std::string SweepPlan::case_description(std::size_t index) const {
   std::string s = fmt::format("case {}", index);
   std::string inner;
@@ -343,23 +325,47 @@ std::string SweepPlan::case_description(std::size_t index) const {
   return s;
 }
 
-SweepPlan read_sweep(const std::string& path) {
-  (void)config::parse_toml_file(path);  // a missing file or a syntax error, with its line
-  return read_sweep_text(read_text_file(path), path);
+namespace {
+
+// Case `index`: the base case with that case's axis values written over it (`axis_values[a]` are
+// the values of plan.axes[a], as TOML).
+std::string build_case_text(const SweepPlan& plan, const toml::table& base,
+                            const std::vector<toml::array>& axis_values, std::size_t index) {
+  toml::table table = base;
+  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+    const toml::node& value = *axis_values[a].get(plan.value_index[index][a]);
+    const std::string problem = apply_override(table, plan.axes[a].path, value);
+    if (!problem.empty()) {
+      throw InputError({plan.path, 0}, plan.axes[a].key, node_toml(value),
+                       fmt::format("in {}: {}", plan.case_description(index), problem));
+    }
+  }
+  std::ostringstream out;
+  out << "# " << plan.case_description(index) << " of sweep " << plan.path << "\n";
+  out << table << "\n";
+  return out.str();
 }
 
-SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
+}  // namespace
+
+SweepPlan read_sweep(const std::string& path, const RecordedChannels& recorded_channels) {
+  (void)parse_toml_file(path);  // a missing file or a syntax error, with its line
+  return read_sweep_text(read_text_file(path), path, recorded_channels);
+}
+
+SweepPlan read_sweep_text(const std::string& text, const std::string& path,
+                          const RecordedChannels& recorded_channels) {
   SweepPlan plan;
   plan.path = path;
   plan.text = text;
-  const toml::table root_table = config::parse_toml_text(text, path);
-  config::TableReader root(root_table, path, "");
+  const toml::table root_table = parse_toml_text(text, path);
+  TableReader root(root_table, path, "");
   auto sweep_reader = root.table("sweep");
   if (!sweep_reader) {
     throw InputError({path, 1}, "sweep", "", "no [sweep] table",
                      "a [sweep] table with base = \"case.toml\" and [[sweep.axis]] entries");
   }
-  config::TableReader& sweep = *sweep_reader;
+  TableReader& sweep = *sweep_reader;
   const toml::table& sweep_raw = *root_table.get("sweep")->as_table();
 
   // Base case, relative to the sweep file.
@@ -374,8 +380,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
                "a case file (TOML), relative to the sweep file");
   }
   plan.base_text = read_text_file(plan.base_path);
-  plan.base =
-      std::make_shared<const toml::table>(config::parse_toml_text(plan.base_text, plan.base_path));
+  const toml::table base_table = parse_toml_text(plan.base_text, plan.base_path);
   plan.combination = sweep.optional_choice("combination", {"grid", "zip"}).value_or("grid");
   const auto seed = sweep.optional_integer("seed");
   if (seed && *seed < 0) sweep.fail("seed", "negative seed", "an integer >= 0");
@@ -383,18 +388,20 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
   plan.hash = fnv1a(plan.base_text, fnv1a(text));
 
   // Axes.
-  std::vector<config::TableReader> axis_readers = sweep.table_list("axis");
+  std::vector<TableReader> axis_readers = sweep.table_list("axis");
   if (axis_readers.empty()) {
     sweep.fail("axis", "no [[sweep.axis]]", "at least one [[sweep.axis]] with key and values");
   }
   const toml::array& axis_raw = *sweep_raw.get("axis")->as_array();
+  std::vector<toml::array> axis_values;  // [axis]: the values of plan.axes[a] as TOML
   int lhs_group = -1;
   std::size_t lhs_count = 0;
   std::set<std::string> keys;
   for (std::size_t a = 0; a < axis_readers.size(); ++a) {
-    config::TableReader& r = axis_readers[a];
+    TableReader& r = axis_readers[a];
     const toml::table& raw = *axis_raw.get(a)->as_table();
     Axis axis;
+    toml::array values;  // this axis' values, kept as TOML until the case texts are built
     axis.key = r.string("key");
     axis.path = parse_key(axis.key);
     if (axis.path.empty()) {
@@ -422,11 +429,11 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
     axis.group = static_cast<int>(a);
     if (kind == "values") {
       r.accept("values");
-      const toml::array* values = raw.get("values")->as_array();
-      if (values == nullptr || values->empty()) {
+      const toml::array* given_values = raw.get("values")->as_array();
+      if (given_values == nullptr || given_values->empty()) {
         r.fail("values", "expected a non-empty array", "an array of TOML values");
       }
-      axis.values = *values;
+      values = *given_values;
     } else {
       const RangeSpec range = read_range(r, raw, kind);
       const std::size_t n = range.count;
@@ -440,7 +447,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
             const double f = static_cast<double>(k) / static_cast<double>(n - 1);
             v = kind == "linspace" ? from + (to - from) * f : from * std::pow(to / from, f);
           }
-          push_number(axis.values, v, range.from.unit);
+          push_number(values, v, range.from.unit);
         }
       } else {
         // Each random axis has its own stream: the seed and the axis position, mixed.
@@ -466,7 +473,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
           const double u = kind == "random" ? rng.uniform()
                                             : (static_cast<double>(stratum[k]) + rng.uniform()) /
                                                   static_cast<double>(n);
-          push_number(axis.values, from + (to - from) * u, range.from.unit);
+          push_number(values, from + (to - from) * u, range.from.unit);
         }
       }
     }
@@ -477,8 +484,8 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
              "labels = [one text per value] and label = \"column name\"");
     }
     if (labels) {
-      if (labels->size() != axis.values.size()) {
-        r.fail("labels", fmt::format("{} labels for {} values", labels->size(), axis.values.size()),
+      if (labels->size() != values.size()) {
+        r.fail("labels", fmt::format("{} labels for {} values", labels->size(), values.size()),
                "one label per value");
       }
       if (label->empty() || label->find('/') != std::string::npos) {
@@ -488,7 +495,9 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
       axis.labels = *labels;
     }
     r.finish();
+    for (const toml::node& v : values) axis.values.push_back(node_toml(v));
     plan.axes.push_back(std::move(axis));
+    axis_values.push_back(std::move(values));
   }
 
   // Combination: the axes of one group vary together; groups form a grid (last fastest) or a zip.
@@ -541,12 +550,12 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
   for (const Axis& axis : plan.axes) {
     ParameterColumn column;
     column.key = axis.key;
-    const auto numbers = numeric_values(axis.values);
+    const auto numbers = numeric_values(axis_values[&axis - plan.axes.data()]);
     column.numeric = numbers.has_value();
     if (numbers) column.unit = numbers->second;
     for (std::size_t i = 0; i < plan.case_count; ++i) {
       const std::size_t k = plan.value_index[i][&axis - plan.axes.data()];
-      column.texts.push_back(node_toml(*axis.values.get(k)));
+      column.texts.push_back(axis.values[k]);
       if (numbers) column.numbers.push_back(numbers->first[k]);
     }
     plan.parameters.push_back(std::move(column));
@@ -561,15 +570,15 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
   }
 
   // Every case must be a valid case, and all must record alike: checked before any run.
-  std::vector<io::Channel> channels;
+  std::vector<RecordedSignal> channels;
   std::vector<std::string> bearings;
   double duration = 0.0;
   for (std::size_t i = 0; i < plan.case_count; ++i) {
-    plan.case_texts.push_back(plan.case_text(i));
+    plan.case_texts.push_back(build_case_text(plan, base_table, axis_values, i));
     const std::string& case_text = plan.case_texts.back();
-    config::Case c;
+    Case c;
     try {
-      c = config::read_case_text(case_text, plan.base_path);
+      c = read_case_text(case_text, plan.base_path);
     } catch (const InputError& error) {
       throw InputError(
           {path, 0}, error.key(), error.value(),
@@ -580,7 +589,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
     const auto samples =
         static_cast<std::size_t>(std::floor(c.simulation.duration / interval + 1e-9) + 1);
     if (i == 0) {
-      channels = run::make_recorder(c.system).channels;
+      channels = recorded_channels(c);
       for (const auto& b : c.system.bearings) bearings.push_back(b.name);
       plan.record_sample_rate = c.simulation.sample_rate;
       plan.record_samples = samples;
@@ -604,9 +613,9 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
     }
     return std::string();
   };
-  auto check_signal = [&](config::TableReader& r, std::string_view key, const std::string& name) {
+  auto check_signal = [&](TableReader& r, std::string_view key, const std::string& name) {
     if (channel_names.count(name) > 0) return;
-    const std::string near = config::closest_match(name, channel_names);
+    const std::string near = closest_match(name, channel_names);
     std::string valid = "a recorded channel of `raceway run` (docs/results.md)";
     if (!near.empty()) valid = "did you mean \"" + near + "\"? " + valid;
     r.fail(key, "the case records no such signal", valid);
@@ -616,7 +625,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
 
   // Outputs.
   std::set<std::string> output_names;
-  for (config::TableReader& r : sweep.table_list("output")) {
+  for (TableReader& r : sweep.table_list("output")) {
     OutputSpec out;
     const std::string type = r.choice(
         "type", {"rms", "peak_to_peak", "max", "amplitude", "max_element_load", "max_pressure"});
@@ -760,4 +769,4 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
   return plan;
 }
 
-}  // namespace raceway::sweep
+}  // namespace raceway::config

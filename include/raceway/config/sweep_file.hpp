@@ -2,22 +2,26 @@
 // vary and how, the scalar outputs to keep per case, and optionally full signals.
 //
 // read_sweep() reads and validates everything before any simulation (DESIGN.md §3): the sweep
-// file with config::TableReader (file, line, key, value and what is valid in every error), the axes
-// expanded into one parameter table, every case text built and read with config::read_case_text,
-// the output signals and bearings checked against the recorded channels of the first case. A case
+// file with TableReader (file, line, key, value and what is valid in every error), the axes
+// expanded into one parameter table, every case text built and read with read_case_text, the
+// output signals and bearings checked against the recorded channels of the first case. A case
 // is the base case TOML with the axis values written over the named nodes; its text is exactly
 // what case_text(i) returns, so any case can be rerun alone with `raceway run`.
+//
+// The plan holds no TOML types (values are kept as TOML text): the sweep layer that runs it never
+// needs toml++.
 #pragma once
-
-#include <toml++/toml.h>
 
 #include <cstddef>
 #include <cstdint>
-#include <memory>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
-namespace raceway::sweep {
+#include "raceway/config/case_config.hpp"
+
+namespace raceway::config {
 
 /// One segment of a dotted key: a table key and, for "body[0]", the array index.
 struct KeySegment {
@@ -29,7 +33,7 @@ struct KeySegment {
 struct Axis {
   std::string key;                  ///< "body[0].speed.speed"
   std::vector<KeySegment> path;     ///< key parsed
-  toml::array values;               ///< the TOML values written over the node
+  std::vector<std::string> values;  ///< TOML text of each value written over the node
   std::string label;                ///< name of the label column, "" = none
   std::vector<std::string> labels;  ///< one per value when label is set
   int group = 0;                    ///< axes of one group vary together (zip, LHS)
@@ -102,23 +106,28 @@ struct SweepPlan {
     double band_limit = 0.0;  ///< sensor cut-off [Hz]; 0 = none
     std::uint64_t seed = 0;   ///< with the case index and signal, seeds each record's noise
   } noise;
-  std::shared_ptr<const toml::table> base;  ///< parsed base case
   std::vector<std::string> case_texts;  ///< case_text(i) of every case, built once by read_sweep
 
   /// The case TOML of case i (0 ≤ i < case_count): base with the axis values applied.
-  std::string case_text(std::size_t index) const;
+  const std::string& case_text(std::size_t index) const { return case_texts.at(index); }
   /// "case 3 (body[0].speed.speed = \"2000 rpm\", fault = \"inner\")": for messages.
   std::string case_description(std::size_t index) const;
 };
 
-/// Read, expand and validate a sweep file. Throws raceway::InputError naming the file, line, key,
+/// The channels a case records (name and unit, in recorder order). The run layer knows them
+/// (run::make_recorder); config sits below it, so the caller passes this in (sweep::read_sweep).
+using RecordedChannels = std::function<std::vector<RecordedSignal>(const Case&)>;
+
+/// Read, expand and validate a sweep file; output and [sweep.record] signals are checked against
+/// `recorded_channels` of the first case. Throws raceway::InputError naming the file, line, key,
 /// value and what is valid; a case whose text is not a valid case names its index and values.
-SweepPlan read_sweep(const std::string& path);
+SweepPlan read_sweep(const std::string& path, const RecordedChannels& recorded_channels);
 
 /// Same from text in memory; `path` names it and relative base paths resolve against it.
-SweepPlan read_sweep_text(const std::string& text, const std::string& path);
+SweepPlan read_sweep_text(const std::string& text, const std::string& path,
+                          const RecordedChannels& recorded_channels);
 
 /// 64-bit FNV-1a of a byte string.
 std::uint64_t fnv1a(std::string_view bytes, std::uint64_t seed = 0xcbf29ce484222325ull);
 
-}  // namespace raceway::sweep
+}  // namespace raceway::config

@@ -1,8 +1,6 @@
 // Sweep files: expansion of axes (grid order, zip, linspace/logspace with units, random and
 // Latin-hypercube draws), overrides written into the case text, and input errors that name the
 // file and key before any case runs.
-#include "raceway/sweep/sweep_spec.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +10,7 @@
 #include "raceway/config/case_config.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/core/units.hpp"
+#include "raceway/sweep/sweep_plan.hpp"
 #include "support/scratch_directory.hpp"
 
 namespace raceway::test {
@@ -20,7 +19,7 @@ namespace {
 const std::string kBase = std::string(RACEWAY_SOURCE_DIR) + "/examples/thesis_2dof.toml";
 
 // A sweep file on the thesis 2-DOF case with `body` after the [sweep] header lines.
-sweep::SweepPlan plan_of(const std::string& body, const std::string& extra_sweep_keys = "") {
+config::SweepPlan plan_of(const std::string& body, const std::string& extra_sweep_keys = "") {
   const std::string text = "[sweep]\nbase = \"" + kBase + "\"\n" + extra_sweep_keys + body +
                            "\n[[sweep.output]]\ntype = \"rms\"\nsignal = \"shaft.x\"\n";
   return sweep::read_sweep_text(text, "test_sweep.toml");
@@ -35,7 +34,7 @@ std::string error_of(const std::string& body, const std::string& extra = "") {
   return "no error";
 }
 
-TEST(SweepSpec, GridVariesTheLastAxisFastest) {
+TEST(SweepFile, GridVariesTheLastAxisFastest) {
   const auto plan = plan_of(R"(
 [[sweep.axis]]
 key = "connector[0].preload"
@@ -61,7 +60,7 @@ values = ["1000 rpm", "2000 rpm", "3000 rpm"]
   EXPECT_EQ(plan.labels[0].values[4], "high");
 }
 
-TEST(SweepSpec, ZipPairsAxesAndRejectsUnequalLengths) {
+TEST(SweepFile, ZipPairsAxesAndRejectsUnequalLengths) {
   const auto plan = plan_of(R"(
 [[sweep.axis]]
 key = "connector[0].preload"
@@ -91,7 +90,7 @@ values = ["1000 rpm", "2000 rpm", "3000 rpm"]
   EXPECT_NE(e.find("same number of values"), std::string::npos) << e;
 }
 
-TEST(SweepSpec, LinspaceAndLogspaceKeepTheUnitAndHitTheEndsExactly) {
+TEST(SweepFile, LinspaceAndLogspaceKeepTheUnitAndHitTheEndsExactly) {
   const auto plan = plan_of(R"(
 [[sweep.axis]]
 key = "body[0].speed.speed"
@@ -116,7 +115,7 @@ logspace = [1, 100, 3]
             units::parse_quantity("4000 rpm", units::Dimension::angular_speed));
 }
 
-TEST(SweepSpec, LatinHypercubePutsOneSamplePerStratumAndIsReproducible) {
+TEST(SweepFile, LatinHypercubePutsOneSamplePerStratumAndIsReproducible) {
   const std::string axes = R"(
 [[sweep.axis]]
 key = "connector[0].preload"
@@ -157,7 +156,7 @@ values = ["300 N*s/m", "400 N*s/m"]
   EXPECT_LT(same_stratum, 10);
 }
 
-TEST(SweepSpec, RandomAxisIsUniformInItsRangeAndSeeded) {
+TEST(SweepFile, RandomAxisIsUniformInItsRangeAndSeeded) {
   const std::string axes = R"(
 [[sweep.axis]]
 key = "connector[0].preload"
@@ -176,7 +175,7 @@ random = ["5 N", "25 N", 200]
   EXPECT_EQ(plan_of(axes, "seed = 3\n").parameters[0].numbers, plan.parameters[0].numbers);
 }
 
-TEST(SweepSpec, ValuesMayReplaceAWholeNode) {
+TEST(SweepFile, ValuesMayReplaceAWholeNode) {
   const auto plan = plan_of(R"(
 [[sweep.axis]]
 key = "load"
@@ -195,7 +194,7 @@ label = "loads"
   EXPECT_EQ(plan.case_text(0).find("20 N"), std::string::npos);
 }
 
-TEST(SweepSpec, BadSweepFilesNameTheFileAndKey) {
+TEST(SweepFile, BadSweepFilesNameTheFileAndKey) {
   const std::string speed_axis =
       "\n[[sweep.axis]]\nkey = \"body[0].speed.speed\"\nvalues = [\"1000 rpm\"]\n";
   struct Case {
