@@ -5,7 +5,7 @@
 // so its cost decides how fine such a table can be at start-up.
 #include <benchmark/benchmark.h>
 
-#include "raceway/config/bearing_config.hpp"
+#include "raceway/config/catalogue.hpp"
 #include "raceway/contact/hertz_point.hpp"
 #include "raceway/contact/line_contact.hpp"
 #include "raceway/kinematics/frequencies.hpp"

@@ -12,7 +12,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "raceway/config/bearing_config.hpp"
+#include "raceway/config/catalogue.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/io/results_file.hpp"
 #include "raceway/io/signal_input.hpp"

@@ -3,7 +3,8 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "raceway/config/bearing_config.hpp"
+#include "raceway/config/catalogue.hpp"
+#include "raceway/core/units.hpp"
 
 namespace raceway::app {
 

@@ -6,9 +6,10 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "raceway/config/bearing_config.hpp"
+#include "raceway/config/catalogue.hpp"
 #include "raceway/contact/hertz_point.hpp"
 #include "raceway/contact/line_contact.hpp"
+#include "raceway/core/error.hpp"
 
 namespace raceway::app {
 namespace {

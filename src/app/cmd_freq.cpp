@@ -4,7 +4,9 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "raceway/config/bearing_config.hpp"
+#include "raceway/config/catalogue.hpp"
+#include "raceway/core/error.hpp"
+#include "raceway/core/units.hpp"
 #include "raceway/kinematics/frequencies.hpp"
 
 namespace raceway::app {

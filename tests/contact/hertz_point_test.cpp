@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "raceway/config/bearing_config.hpp"
+#include "raceway/config/catalogue.hpp"
 
 namespace raceway::contact {
 namespace {

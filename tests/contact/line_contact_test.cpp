@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "raceway/config/bearing_config.hpp"
+#include "raceway/config/catalogue.hpp"
 #include "raceway/contact/hertz_point.hpp"
 
 namespace raceway::contact {

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "raceway/config/bearing_config.hpp"
+#include <cmath>
+
+#include "raceway/config/catalogue.hpp"
 
 namespace raceway::kinematics {
 namespace {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "model/test_systems.hpp"
+#include "raceway/core/error.hpp"
 #include "raceway/model/equilibrium.hpp"
 #include "raceway/solver/integrator.hpp"
 #include "raceway/statics/bearing_set.hpp"

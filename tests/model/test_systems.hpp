@@ -3,7 +3,7 @@
 
 #include <initializer_list>
 
-#include "raceway/config/bearing_config.hpp"
+#include "raceway/config/catalogue.hpp"
 #include "raceway/model/system.hpp"
 
 namespace raceway::test {

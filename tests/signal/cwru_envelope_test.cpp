@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "raceway/config/bearing_config.hpp"
+#include "raceway/config/catalogue.hpp"
 #include "raceway/io/signal_input.hpp"
 #include "raceway/kinematics/frequencies.hpp"
 #include "raceway/signal/envelope.hpp"

@@ -8,7 +8,7 @@
 
 #include "../app/cli_runner.hpp"
 #include "../support/scratch_directory.hpp"
-#include "raceway/config/bearing_config.hpp"
+#include "raceway/config/catalogue.hpp"
 #include "raceway/statics/bearing_set.hpp"
 
 namespace raceway::statics {

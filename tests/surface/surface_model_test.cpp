@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "raceway/bearing/bearing_model.hpp"
-#include "raceway/config/bearing_config.hpp"
+#include "raceway/config/catalogue.hpp"
 
 namespace raceway::surface {
 namespace {

@@ -8,7 +8,7 @@
 //   pit              surface, shape, width, depth, wall_angle?, profile_positions?,
 //                    profile_depths?, location, element?, axial_position?, axial_extent?
 // Schema with units and defaults: docs/defects.md. Everything is checked here, before any work,
-// with the file, line, key, value and what is valid.
+// with the file, line, key, value and what is valid. Config-internal (exposes toml++ types).
 #pragma once
 
 #include <toml++/toml.h>

@@ -1,5 +1,6 @@
 // Prescribed motions of a case file: a body's [body.speed] table and the [excitation] table
-// (base/shaker motion). Schema, units and defaults: docs/excitation.md.
+// (base/shaker motion). Schema, units and defaults: docs/excitation.md. Config-internal (reads
+// through TableReader, which exposes toml++).
 //
 // [body.speed]  type = "constant" | "ramp" | "table"
 //   constant: speed

@@ -1,5 +1,8 @@
 // Reading one TOML table of a case file with units, defaults and strict key checking.
 //
+// Config-internal: this header exposes toml++ types and is included only by src/config/ and
+// tests/config/ (toml++ is a heavy header; the public config headers do not need it).
+//
 // Every value read is converted to SI here (DESIGN.md §3) and every failure becomes an InputError
 // naming the file, the line, the dotted key, the value and what is valid. Keys that are never
 // read are unknown keys; finish() reports the first with a "did you mean" suggestion, so a typo
