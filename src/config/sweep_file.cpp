@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -28,7 +29,15 @@ std::string trim(std::string_view s) {
   return std::string(s);
 }
 
-// "body[0].speed.speed" → {body,0} {speed} {speed}; empty on a malformed key.
+// A case name (bodies, connectors: letters, digits, '_', '-'; case_config.cpp checks_name).
+bool is_name(std::string_view text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '_' || c == '-';
+  });
+}
+
+// "body[0].speed.speed" → {body,0} {speed} {speed}; "connector[front].preload" →
+// {connector,"front"} {preload}; empty on a malformed key.
 std::vector<KeySegment> parse_key(std::string_view key) {
   std::vector<KeySegment> out;
   std::size_t i = 0;
@@ -39,18 +48,22 @@ std::vector<KeySegment> parse_key(std::string_view key) {
     const std::size_t bracket = part.find('[');
     if (bracket != std::string_view::npos) {
       if (part.back() != ']') return {};
-      const std::string_view digits = part.substr(bracket + 1, part.size() - bracket - 2);
-      long long index = -1;
-      const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
-      if (ec != std::errc() || end != digits.data() + digits.size() || index < 0) return {};
-      segment.index = index;
+      const std::string_view inside = part.substr(bracket + 1, part.size() - bracket - 2);
+      const bool digits = !inside.empty() && std::all_of(inside.begin(), inside.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c));
+      });
+      if (digits) {
+        const auto [end, ec] =
+            std::from_chars(inside.data(), inside.data() + inside.size(), segment.index);
+        if (ec != std::errc() || end != inside.data() + inside.size()) return {};
+      } else if (is_name(inside)) {
+        segment.name = std::string(inside);
+      } else {
+        return {};
+      }
       part = part.substr(0, bracket);
     }
-    if (part.empty()) return {};
-    for (char c : part) {
-      const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-      if (!ok) return {};
-    }
+    if (!is_name(part)) return {};
     segment.key = std::string(part);
     out.push_back(std::move(segment));
     if (dot == std::string_view::npos) break;
@@ -65,14 +78,47 @@ std::string segment_text(const std::vector<KeySegment>& path, std::size_t upto) 
     if (k > 0) s += '.';
     s += path[k].key;
     if (path[k].index >= 0) s += fmt::format("[{}]", path[k].index);
+    if (!path[k].name.empty()) s += "[" + path[k].name + "]";
   }
   return s;
+}
+
+// What stops an override: the problem and what would be valid ("" = no problem).
+struct OverrideProblem {
+  std::string problem;
+  std::string valid;
+};
+
+// The entry of `array` (the base case's `key` array of tables) whose `name` is `name`; the
+// problem names the valid names otherwise.
+std::optional<std::size_t> find_named(const toml::array& array, const std::string& key,
+                                      const std::string& name, OverrideProblem& problem) {
+  std::set<std::string> names;
+  std::string listed;
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    const toml::table* entry = array.get(i)->as_table();
+    const auto entry_name = entry != nullptr ? entry->get_as<std::string>("name") : nullptr;
+    if (entry_name == nullptr) continue;
+    if (entry_name->get() == name) return i;
+    names.insert(entry_name->get());
+    listed += fmt::format("{}\"{}\"", listed.empty() ? "" : ", ", entry_name->get());
+  }
+  const std::string near = closest_match(name, names);
+  problem.problem = fmt::format("the base case has no {} named \"{}\"{}", key, name,
+                                near.empty() ? "" : "; did you mean \"" + near + "\"?");
+  problem.valid =
+      names.empty()
+          ? fmt::format("{}[i] with 0 <= i < {} (no {} entry of the base case has a name)", key,
+                        array.size(), key)
+          : fmt::format("{}[NAME] with NAME one of {}, or {}[i] with 0 <= i < {}", key, listed, key,
+                        array.size());
+  return std::nullopt;
 }
 
 // Write `value` over the node at `path` in `root`. Every table and array on the way must exist
 // (a sweep varies what the base case has, so a misspelt key is an error, not a new table); only
 // the last key may be new, since most case keys have defaults and need not be in the base.
-// Returns "" on success, else what is missing.
+// An empty problem on success, else what is missing.
 // Tables inside an override value were inline in the sweep file ({...}); printed inline, a
 // long one is broken over lines by toml++'s formatter, which TOML 1.0 does not allow. As
 // standard tables ([a.b], [[a.b]]) they print as any base-case table does.
@@ -85,8 +131,8 @@ void make_standard_tables(toml::node& node) {
   }
 }
 
-std::string apply_override(toml::table& root, const std::vector<KeySegment>& path,
-                           const toml::node& given) {
+OverrideProblem apply_override(toml::table& root, const std::vector<KeySegment>& path,
+                               const toml::node& given) {
   std::unique_ptr<toml::node> copy = given.visit([](const auto& v) -> std::unique_ptr<toml::node> {
     return std::make_unique<std::decay_t<decltype(v)>>(v);
   });
@@ -97,37 +143,48 @@ std::string apply_override(toml::table& root, const std::vector<KeySegment>& pat
     const KeySegment& s = path[k];
     const bool last = k + 1 == path.size();
     toml::node* node = table->get(s.key);
-    if (s.index < 0) {
+    if (s.index < 0 && s.name.empty()) {
       if (last) {
         table->insert_or_assign(s.key, value);
         return {};
       }
       if (node == nullptr || !node->is_table()) {
-        return fmt::format("the base case has no table {}", segment_text(path, k));
+        return {fmt::format("the base case has no table {}", segment_text(path, k)),
+                "keys of the base case (only the last key of the path may be new)"};
       }
       table = node->as_table();
       continue;
     }
     toml::array* array = node != nullptr ? node->as_array() : nullptr;
+    const std::string array_text =
+        segment_text(path, k).substr(0, segment_text(path, k).rfind('['));
     if (array == nullptr) {
-      return fmt::format("the base case has no array {}",
-                         segment_text(path, k).substr(0, segment_text(path, k).rfind('[')));
+      return {fmt::format("the base case has no array {}", array_text),
+              "[i] or [NAME] after an array of tables of the base case, e.g. body[0]"};
     }
-    if (static_cast<std::size_t>(s.index) >= array->size()) {
-      return fmt::format("{} is out of range: the base case has {} entries of {}",
-                         segment_text(path, k), array->size(), s.key);
+    std::size_t index = static_cast<std::size_t>(s.index);
+    if (!s.name.empty()) {
+      OverrideProblem problem;
+      const auto named = find_named(*array, array_text, s.name, problem);
+      if (!named) return problem;
+      index = *named;
+    } else if (index >= array->size()) {
+      return {fmt::format("{} is out of range: the base case has {} entries of {}",
+                          segment_text(path, k), array->size(), s.key),
+              fmt::format("{}[i] with 0 <= i < {}", array_text, array->size())};
     }
-    toml::node& element = *array->get(static_cast<std::size_t>(s.index));
+    toml::node& element = *array->get(index);
     if (last) {
-      array->replace(array->cbegin() + s.index, value);
+      array->replace(array->cbegin() + static_cast<std::ptrdiff_t>(index), value);
       return {};
     }
     if (!element.is_table()) {
-      return fmt::format("{} is not a table in the base case", segment_text(path, k));
+      return {fmt::format("{} is not a table in the base case", segment_text(path, k)),
+              "a path through tables of the base case"};
     }
     table = element.as_table();
   }
-  return "empty key";
+  return {"empty key", "a dotted key path"};
 }
 
 std::string node_toml(const toml::node& node) {
@@ -329,15 +386,18 @@ namespace {
 
 // Case `index`: the base case with that case's axis values written over it (`axis_values[a]` are
 // the values of plan.axes[a], as TOML).
+// `key_lines` are the lines of the axes' keys in the sweep file, for messages.
 std::string build_case_text(const SweepPlan& plan, const toml::table& base,
-                            const std::vector<toml::array>& axis_values, std::size_t index) {
+                            const std::vector<toml::array>& axis_values,
+                            const std::vector<int>& key_lines, std::size_t index) {
   toml::table table = base;
   for (std::size_t a = 0; a < plan.axes.size(); ++a) {
     const toml::node& value = *axis_values[a].get(plan.value_index[index][a]);
-    const std::string problem = apply_override(table, plan.axes[a].path, value);
-    if (!problem.empty()) {
-      throw InputError({plan.path, 0}, plan.axes[a].key, node_toml(value),
-                       fmt::format("in {}: {}", plan.case_description(index), problem));
+    const OverrideProblem problem = apply_override(table, plan.axes[a].path, value);
+    if (!problem.problem.empty()) {
+      throw InputError({plan.path, key_lines[a]}, plan.axes[a].key, node_toml(value),
+                       fmt::format("in {}: {}", plan.case_description(index), problem.problem),
+                       problem.valid);
     }
   }
   std::ostringstream out;
@@ -394,6 +454,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
   }
   const toml::array& axis_raw = *sweep_raw.get("axis")->as_array();
   std::vector<toml::array> axis_values;  // [axis]: the values of plan.axes[a] as TOML
+  std::vector<int> key_lines;            // [axis]: line of its key in the sweep file
   int lhs_group = -1;
   std::size_t lhs_count = 0;
   std::set<std::string> keys;
@@ -403,11 +464,13 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
     Axis axis;
     toml::array values;  // this axis' values, kept as TOML until the case texts are built
     axis.key = r.string("key");
+    key_lines.push_back(r.location("key").line);
     axis.path = parse_key(axis.key);
     if (axis.path.empty()) {
       r.fail("key", "not a dotted key path",
-             "keys of the base case joined by '.', [i] for an entry of an array of tables, e.g. "
-             "\"body[0].speed.speed\"");
+             "keys of the base case joined by '.', [i] or [NAME] for an entry of an array of "
+             "tables (the entry whose name is NAME), e.g. \"body[0].speed.speed\" or "
+             "\"connector[front].preload\"");
     }
     if (!keys.insert(axis.key).second) r.fail("key", "the same key is varied twice");
     const char* kinds[] = {"values", "linspace", "logspace", "random", "latin_hypercube"};
@@ -574,7 +637,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
   std::vector<std::string> bearings;
   double duration = 0.0;
   for (std::size_t i = 0; i < plan.case_count; ++i) {
-    plan.case_texts.push_back(build_case_text(plan, base_table, axis_values, i));
+    plan.case_texts.push_back(build_case_text(plan, base_table, axis_values, key_lines, i));
     const std::string& case_text = plan.case_texts.back();
     Case c;
     try {

@@ -194,6 +194,67 @@ label = "loads"
   EXPECT_EQ(plan.case_text(0).find("20 N"), std::string::npos);
 }
 
+// The case text without its first line (the "# case i (key = value) of sweep ..." comment).
+std::string case_body(const config::SweepPlan& plan, std::size_t i) {
+  const std::string& text = plan.case_text(i);
+  return text.substr(text.find('\n') + 1);
+}
+
+TEST(SweepFile, NamedEntriesAreTheEntriesOfThatName) {
+  // thesis_2dof: [[body]] shaft, [[connector]] front (index 0) and rear (index 1).
+  const std::string by_name = R"(
+[[sweep.axis]]
+key = "connector[rear].preload"
+values = ["12 N", "14 N"]
+[[sweep.axis]]
+key = "body[shaft].speed.speed"
+values = ["1000 rpm", "2000 rpm"]
+)";
+  std::string by_index = by_name;
+  by_index.replace(by_index.find("[rear]"), 6, "[1]");
+  by_index.replace(by_index.find("[shaft]"), 7, "[0]");
+  const auto named = plan_of(by_name);
+  const auto indexed = plan_of(by_index);
+  ASSERT_EQ(named.case_count, 4u);
+  EXPECT_EQ(named.parameters[0].key, "connector[rear].preload");
+  for (std::size_t i = 0; i < named.case_count; ++i) {
+    EXPECT_EQ(case_body(named, i), case_body(indexed, i)) << i;
+  }
+  // The rear bearing took the preload, the front one kept the base case's.
+  const config::Case base = config::read_case(kBase);
+  const config::Case c = config::read_case_text(named.case_text(3), named.base_path);
+  EXPECT_EQ(c.system.bearings[0].axial_offset, base.system.bearings[0].axial_offset);
+  EXPECT_NE(c.system.bearings[1].axial_offset, base.system.bearings[1].axial_offset);
+  EXPECT_EQ(c.system.speed_profiles[0].at(0.0).speed,
+            units::parse_quantity("2000 rpm", units::Dimension::angular_speed));
+}
+
+TEST(SweepFile, AnUnknownNameIsNamedWithTheValidOnes) {
+  const std::string e = error_of(R"(
+[[sweep.axis]]
+key = "connector[middle].preload"
+values = ["12 N"]
+)");
+  EXPECT_NE(e.find("test_sweep.toml:"), std::string::npos) << e;  // with the line of the key
+  EXPECT_NE(e.find("connector[middle].preload"), std::string::npos) << e;
+  EXPECT_NE(e.find("no connector named \"middle\""), std::string::npos) << e;
+  EXPECT_NE(e.find("\"front\", \"rear\""), std::string::npos) << e;
+  // A near miss is suggested.
+  const std::string near = error_of(R"(
+[[sweep.axis]]
+key = "body[shaf].mass"
+values = ["6 kg"]
+)");
+  EXPECT_NE(near.find("did you mean \"shaft\""), std::string::npos) << near;
+  // A bracket must hold an index or a name.
+  const std::string bad = error_of(R"(
+[[sweep.axis]]
+key = "connector[fr ont].preload"
+values = ["12 N"]
+)");
+  EXPECT_NE(bad.find("not a dotted key path"), std::string::npos) << bad;
+}
+
 TEST(SweepFile, BadSweepFilesNameTheFileAndKey) {
   const std::string speed_axis =
       "\n[[sweep.axis]]\nkey = \"body[0].speed.speed\"\nvalues = [\"1000 rpm\"]\n";

@@ -23,15 +23,17 @@
 
 namespace raceway::config {
 
-/// One segment of a dotted key: a table key and, for "body[0]", the array index.
+/// One segment of a dotted key: a table key and, for "body[0]", the array index, or for
+/// "connector[front]", the name of the entry (the one whose `name` key is "front").
 struct KeySegment {
   std::string key;
   long long index = -1;  ///< -1 = no index
+  std::string name;      ///< "" = no name
 };
 
 /// One varied key, expanded: the values of this axis (before combination).
 struct Axis {
-  std::string key;                  ///< "body[0].speed.speed"
+  std::string key;                  ///< "body[0].speed.speed", "connector[front].preload"
   std::vector<KeySegment> path;     ///< key parsed
   std::vector<std::string> values;  ///< TOML text of each value written over the node
   std::string label;                ///< name of the label column, "" = none
