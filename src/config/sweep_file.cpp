@@ -320,12 +320,15 @@ OutputType parse_output_type(const std::string& s) {
   return OutputType::rms;
 }
 
-// "2*bpfo", "bpfo", "0.5 * ftf" → multiple and family; false when not of that form.
+// "2*outer", "inner", "0.5 * cage" → multiple and family; false when not of that form. The
+// frequency names of earlier sweep files (bpfo, bpfi, 2bsf, ftf, f_shaft, and bpf, the ball
+// passage frequency = BPFO) stay valid spellings of the same families.
 bool parse_family(const std::string& text, double& multiple, Family& family) {
   static const std::pair<const char*, Family> families[] = {
-      {"f_shaft", Family::f_shaft}, {"ftf", Family::ftf}, {"bpfo", Family::bpfo},
-      {"bpfi", Family::bpfi},       {"bsf", Family::bsf}, {"2bsf", Family::element_defect},
-      {"bpf", Family::bpfo}};
+      {"outer", Family::outer},  {"inner", Family::inner}, {"element", Family::element},
+      {"cage", Family::cage},    {"shaft", Family::shaft}, {"bsf", Family::ball_spin},
+      {"bpfo", Family::outer},   {"bpf", Family::outer},   {"bpfi", Family::inner},
+      {"2bsf", Family::element}, {"ftf", Family::cage},    {"f_shaft", Family::shaft}};
   std::string name = trim(text);
   multiple = 1.0;
   const std::size_t star = name.find('*');
@@ -713,8 +716,9 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
           out.frequency = units::parse_quantity(out.frequency_text, units::Dimension::frequency);
         } catch (const std::invalid_argument&) {
           r.fail("frequency", "neither a fault family nor a frequency",
-                 "\"<k>*<family>\" with family f_shaft, ftf, bpfo, bpfi, bsf, 2bsf or bpf (= "
-                 "bpfo), e.g. \"2*bpfo\", or a frequency such as \"280 Hz\"");
+                 "\"<k>*<family>\" with family outer (BPFO), inner (BPFI), element (2*BSF), "
+                 "cage (FTF), shaft, or bsf (ball spin), e.g. \"2*outer\"; or a frequency such "
+                 "as \"280 Hz\"");
         }
         if (!(out.frequency > 0.0) || out.frequency >= 0.5 * plan.record_sample_rate) {
           r.fail("frequency", "outside the spectrum",

@@ -58,12 +58,12 @@ double mean_ring_hz(const model::System& system, int body, const std::vector<dou
 
 double family_frequency(config::Family family, const kinematics::DefectFrequencies& f) {
   switch (family) {
-    case config::Family::f_shaft: return std::abs(f.inner_ring - f.outer_ring);
-    case config::Family::ftf: return f.ftf;
-    case config::Family::bpfo: return f.bpfo;
-    case config::Family::bpfi: return f.bpfi;
-    case config::Family::bsf: return f.bsf;
-    case config::Family::element_defect: return f.element_defect;
+    case config::Family::shaft: return std::abs(f.inner_ring - f.outer_ring);
+    case config::Family::cage: return f.ftf;
+    case config::Family::outer: return f.bpfo;
+    case config::Family::inner: return f.bpfi;
+    case config::Family::element: return f.element_defect;
+    case config::Family::ball_spin: return f.bsf;
     case config::Family::none: break;
   }
   return 0.0;

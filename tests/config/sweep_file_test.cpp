@@ -255,6 +255,32 @@ values = ["12 N"]
   EXPECT_NE(bad.find("not a dotted key path"), std::string::npos) << bad;
 }
 
+TEST(SweepFile, FaultFamiliesTakeTheirNamesAndTheOldFrequencyNames) {
+  using config::Family;
+  const std::vector<std::pair<std::string, Family>> spellings = {
+      {"2*outer", Family::outer}, {"2*bpfo", Family::outer},    {"bpf", Family::outer},
+      {"inner", Family::inner},   {"bpfi", Family::inner},      {"element", Family::element},
+      {"2bsf", Family::element},  {"0.5 * cage", Family::cage}, {"ftf", Family::cage},
+      {"shaft", Family::shaft},   {"f_shaft", Family::shaft},   {"bsf", Family::ball_spin},
+      {"280 Hz", Family::none}};
+  std::string outputs =
+      "\n[[sweep.axis]]\nkey = \"body[0].speed.speed\"\nvalues = [\"1000 rpm\"]\n";
+  for (const auto& [text, family] : spellings) {
+    outputs += "[[sweep.output]]\ntype = \"amplitude\"\nsignal = \"shaft.x\"\nfrequency = \"" +
+               text + "\"\n" + (family != Family::none ? "bearing = \"front\"\n" : "");
+  }
+  const auto plan = plan_of(outputs);
+  ASSERT_EQ(plan.outputs.size(), spellings.size() + 1);  // + the rms output of plan_of
+  for (std::size_t k = 0; k < spellings.size(); ++k) {
+    const config::OutputSpec& out = plan.outputs[k];
+    EXPECT_EQ(out.frequency_text, spellings[k].first);
+    EXPECT_EQ(out.family, spellings[k].second) << spellings[k].first;
+  }
+  EXPECT_EQ(plan.outputs[0].multiple, 2.0);
+  EXPECT_EQ(plan.outputs[7].multiple, 0.5);
+  EXPECT_EQ(plan.outputs[12].frequency, 280.0);
+}
+
 TEST(SweepFile, BadSweepFilesNameTheFileAndKey) {
   const std::string speed_axis =
       "\n[[sweep.axis]]\nkey = \"body[0].speed.speed\"\nvalues = [\"1000 rpm\"]\n";

@@ -60,7 +60,10 @@ enum class OutputType { rms, peak_to_peak, max, amplitude, max_element_load, max
 /// Spelling in the sweep file: "rms", "peak_to_peak", ...
 const char* output_type_name(OutputType type);
 
-enum class Family { none, f_shaft, ftf, bpfo, bpfi, bsf, element_defect };
+/// The line an amplitude output follows, in the project's fault-family vocabulary (docs/sweep.md):
+/// outer = BPFO, inner = BPFI, element = 2·BSF (a pit on an element strikes both races), cage =
+/// FTF, shaft = the shaft rate; ball_spin = BSF, a frequency of the element but not a family.
+enum class Family { none, shaft, cage, outer, inner, element, ball_spin };
 
 struct OutputSpec {
   std::string name;  ///< dataset name under /outputs
@@ -71,7 +74,7 @@ struct OutputSpec {
   Family family = Family::none;  ///< frequency = multiple × family line...
   double multiple = 1.0;
   double frequency = 0.0;      ///< ... or this fixed frequency [Hz] (family none)
-  std::string frequency_text;  ///< as written ("2*bpfo", "280 Hz")
+  std::string frequency_text;  ///< as written ("2*outer", "280 Hz")
   bool envelope = false;       ///< spectrum = "envelope" (automatic band) else amplitude
   std::string bearing;         ///< bearing connector (families, element load, pressure)
   std::string unit;            ///< of the output value
