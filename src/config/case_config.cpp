@@ -358,9 +358,22 @@ void read_load(TableReader& t, const BodyIndex& bodies, model::System& system) {
     }
   } else if (type == "unbalance") {
     load.kind = model::LoadKind::unbalance;
-    const double mass = positive(t, "mass", Dimension::mass);
-    const double eccentricity = positive(t, "eccentricity", Dimension::length);
-    load.unbalance = mass * eccentricity;
+    // mass and eccentricity, or their product (the form the resolved configuration writes).
+    if (t.has("unbalance")) {
+      for (const char* key : {"mass", "eccentricity"}) {
+        if (t.has(key)) {
+          t.fail(key, "give mass and eccentricity, or unbalance, not both", "one of the two");
+        }
+      }
+      load.unbalance = t.quantity("unbalance", Dimension::dimensionless);
+      if (!(load.unbalance > 0.0)) {
+        t.fail("unbalance", "must be positive", "m·e > 0 in kg*m, as a number");
+      }
+    } else {
+      const double mass = positive(t, "mass", Dimension::mass);
+      const double eccentricity = positive(t, "eccentricity", Dimension::length);
+      load.unbalance = mass * eccentricity;
+    }
     load.phase = t.quantity_or("phase", Dimension::angle, 0.0);
     if (system.bodies[load.body].speed_profile < 0) {
       t.fail("body", "an unbalance needs a spinning body", "a body with a [body.speed] table");
@@ -474,7 +487,8 @@ Case read_case_text(const std::string& text, const std::string& origin,
       if (kind == "base") ++base_bodies;
     }
     if (auto speed = t.table("speed")) {
-      system.speed_profiles.push_back(read_speed_profile(*speed));
+      result.speed_inputs.emplace_back();
+      system.speed_profiles.push_back(read_speed_profile(*speed, &result.speed_inputs.back()));
       body.speed_profile = static_cast<int>(system.speed_profiles.size()) - 1;
     }
     system.gyroscopic = system.gyroscopic || t.boolean_or("gyroscopic", false);
@@ -506,6 +520,7 @@ Case read_case_text(const std::string& text, const std::string& origin,
     system.excitation = std::move(spec.excitation);
     system.excitation_axis = spec.axis;
     system.excited = true;
+    result.excitation_input = std::move(spec.input);
   }
   root.finish();
 
@@ -542,7 +557,18 @@ Case read_case(const std::string& path, const CaseOverrides& overrides) {
 namespace raceway::config {
 namespace {
 
-toml::array numbers(std::initializer_list<double> values) {
+// The resolved configuration is a case file: every table below is read back by read_case_text
+// above, key for key. Numbers are SI doubles, which toml++ prints with 17 significant digits, so
+// every value reads back bit for bit.
+
+template <std::size_t N>
+toml::array numbers(const std::array<double, N>& values) {
+  toml::array a;
+  for (double v : values) a.push_back(v);
+  return a;
+}
+
+toml::array numbers(const std::vector<double>& values) {
   toml::array a;
   for (double v : values) a.push_back(v);
   return a;
@@ -556,7 +582,10 @@ toml::table geometry_table(const geometry::BearingGeometry& g) {
                 {"element_diameter", g.element_diameter},
                 {"pitch_diameter", g.pitch_diameter},
                 {"contact_angle", g.contact_angle},
-                {"diametral_clearance", g.diametral_clearance}};
+                {"diametral_clearance", g.diametral_clearance},
+                {"bore", g.bore},
+                {"outside_diameter", g.outside_diameter},
+                {"width", g.width}};
   if (geometry::is_ball_bearing(g.type)) {
     t.insert("inner_groove_curvature", g.inner_groove_curvature);
     t.insert("outer_groove_curvature", g.outer_groove_curvature);
@@ -569,109 +598,263 @@ toml::table geometry_table(const geometry::BearingGeometry& g) {
   return t;
 }
 
+toml::table speed_table(const SpeedInput& speed) {
+  toml::table t{{"type", speed.type}};
+  if (speed.type == "constant") {
+    t.insert("speed", speed.speed);
+  } else if (speed.type == "ramp") {
+    t.insert("start_speed", speed.start_speed);
+    t.insert("end_speed", speed.end_speed);
+    t.insert("ramp_time", speed.ramp_time);
+    t.insert("start_time", speed.start_time);
+  } else {
+    t.insert("time", numbers(speed.time));
+    t.insert("speed", numbers(speed.table_speed));
+  }
+  return t;
+}
+
+toml::table excitation_table(const ExcitationInput& e) {
+  toml::table t{{"type", e.type}, {"direction", e.direction}};
+  if (e.type == "sine") {
+    t.insert("frequency", e.frequency);
+    t.insert("amplitude", e.amplitude);
+    t.insert("phase", e.phase);
+  } else if (e.type == "sweep") {
+    t.insert("start_frequency", e.start_frequency);
+    t.insert("stop_frequency", e.stop_frequency);
+    t.insert("octaves_per_minute", e.octaves_per_minute);
+    t.insert("sweep", e.sweep);
+    t.insert("amplitude", e.amplitude);
+  } else if (e.type == "random") {
+    // The table as scaled to its `rms`: the same table synthesises the same motion.
+    t.insert("psd_frequency", numbers(e.psd_frequency));
+    t.insert("psd", numbers(e.psd));
+    t.insert("seed", e.seed);
+  } else {
+    t.insert("path", e.path);
+    if (!e.column.empty()) t.insert("column", e.column);
+  }
+  return t;
+}
+
+// The speed table of profile `index` as read; for a Case built in code (no speed_inputs), the
+// profile's knots, which rebuild the same profile.
+SpeedInput speed_input(const Case& c, int index) {
+  const auto i = static_cast<std::size_t>(index);
+  if (i < c.speed_inputs.size()) return c.speed_inputs[i];
+  const model::SpeedProfile& profile = c.system.speed_profiles[i];
+  SpeedInput knots;
+  if (profile.knot_time().size() == 1 && profile.knot_time()[0] == 0.0) {
+    knots.type = "constant";
+    knots.speed = profile.knot_speed()[0];
+  } else {
+    knots.type = "table";
+    knots.time = profile.knot_time();
+    knots.table_speed = profile.knot_speed();
+  }
+  return knots;
+}
+
+toml::table body_table(const Case& c, std::size_t b, bool first) {
+  const model::System& s = c.system;
+  const model::Body& body = s.bodies[b];
+  const char* kind = body.kind == model::BodyKind::ground ? "ground"
+                     : body.kind == model::BodyKind::base ? "base"
+                                                          : "rigid";
+  toml::table t{{"name", body.name}, {"type", kind}};
+  if (body.kind == model::BodyKind::rigid) {
+    toml::array dofs;
+    toml::table initial;
+    for (int k = 0; k < model::kDofCount; ++k) {
+      const int index = body.state_index[k];
+      if (index < 0) continue;
+      dofs.push_back(model::kDofNames[k]);
+      const std::string key = model::kDofNames[k];
+      const double offset = c.initial_offset[static_cast<std::size_t>(index)];
+      const double velocity = c.initial_velocity[static_cast<std::size_t>(index)];
+      if (offset != 0.0) initial.insert(key, offset);
+      if (velocity != 0.0) initial.insert("velocity_" + key, velocity);
+    }
+    t.insert("dofs", std::move(dofs));
+    t.insert("mass", body.mass);
+    t.insert("diametral_inertia", body.diametral_inertia);
+    t.insert("polar_inertia", body.polar_inertia);
+    t.insert("damping", body.translational_damping);
+    t.insert("rotational_damping", body.rotational_damping);
+    if (!initial.empty()) t.insert("initial", std::move(initial));
+  }
+  if (body.speed_profile >= 0) {
+    t.insert("speed", speed_table(speed_input(c, body.speed_profile)));
+  }
+  // One flag for the whole system, read from any body: written on the first.
+  if (first && s.gyroscopic) t.insert("gyroscopic", true);
+  return t;
+}
+
+toml::table bearing_table(const model::System& s, const model::BearingConnector& b) {
+  auto body_name = [&](int i) { return s.bodies[static_cast<std::size_t>(i)].name; };
+  toml::table t{
+      {"type", "bearing"},
+      {"name", b.name},
+      {"between", toml::array{body_name(b.inner_body), body_name(b.outer_body)}},
+      {"positions", toml::array{b.inner_position, b.outer_position}},
+      {"orientation", b.orientation > 0 ? "+z" : "-z"},
+      {"axial_offset", b.axial_offset},
+      {"stiffness_angle",
+       b.model.options.stiffness_angle == bearing::StiffnessAngle::free ? "free" : "actual"},
+      {"roller_slices", b.model.options.roller_slices},
+      {"record_elements", b.record_elements},
+      {"bearing", geometry_table(b.model.geometry)}};
+  switch (b.damping) {
+    case model::ContactDamping::none: t.insert("damping", "none"); break;
+    case model::ContactDamping::viscous:
+      t.insert("damping", "viscous");
+      t.insert("damping_coefficient", b.damping_coefficient);
+      break;
+    case model::ContactDamping::loss_factor:
+      t.insert("damping", "loss_factor");
+      t.insert("loss_factor", b.loss_factor);
+      t.insert("reference_frequency", b.reference_frequency);
+      break;
+    case model::ContactDamping::power_law:
+      t.insert("damping", "power_law");
+      t.insert("damping_coefficient", b.damping_coefficient);
+      t.insert("velocity_exponent", b.velocity_exponent);
+      t.insert("deflection_exponent", b.deflection_exponent);
+      break;
+  }
+  // Outer-race pit locations are written as azimuths (load_line 0).
+  if (!b.surface.defects.empty()) t.insert("defect", defects_to_toml(b.surface.defects));
+  return t;
+}
+
+toml::table spring_table(const model::System& s, const model::SpringDamper& sp) {
+  auto body_name = [&](int i) { return s.bodies[static_cast<std::size_t>(i)].name; };
+  toml::table t{{"type", sp.one_way ? "preload_spring" : "spring_damper"},
+                {"name", sp.name},
+                {"between", toml::array{body_name(sp.body_a), body_name(sp.body_b)}},
+                {"positions", toml::array{sp.position_a, sp.position_b}}};
+  if (sp.one_way) {
+    t.insert("stiffness", sp.stiffness[2]);
+    t.insert("preload", sp.preload_force[2]);
+    t.insert("damping", sp.damping[2]);
+    return t;
+  }
+  // A spring_damper has one stiffness, damping and preload for all of its DOFs (those where any
+  // of the three is non-zero: the reader refuses a spring with all three zero).
+  toml::array dofs;
+  int first = -1;
+  for (int k = 0; k < model::kDofCount; ++k) {
+    if (sp.stiffness[k] == 0.0 && sp.damping[k] == 0.0 && sp.preload_force[k] == 0.0) continue;
+    if (first < 0) first = k;
+    dofs.push_back(model::kDofNames[k]);
+  }
+  t.insert("dofs", std::move(dofs));
+  if (first >= 0) {
+    t.insert("stiffness", sp.stiffness[first]);
+    t.insert("damping", sp.damping[first]);
+    t.insert("preload", sp.preload_force[first]);
+  }
+  return t;
+}
+
+// One gap per side: a "both" gap was read as two ("name" and "name_negative"), written so.
+toml::table gap_table(const model::System& s, const model::Gap& g) {
+  auto body_name = [&](int i) { return s.bodies[static_cast<std::size_t>(i)].name; };
+  return toml::table{{"type", "gap"},
+                     {"name", g.name},
+                     {"between", toml::array{body_name(g.body_a), body_name(g.body_b)}},
+                     {"positions", toml::array{g.position_a, g.position_b}},
+                     {"axis", model::kDofNames[g.dof]},
+                     {"side", g.side > 0 ? "+" : "-"},
+                     {"gap", g.gap},
+                     {"stiffness", g.stiffness},
+                     {"damping", g.damping}};
+}
+
+toml::table load_table(const model::System& s, const model::Load& l) {
+  static constexpr const char* kComponentKeys[model::kDofCount] = {"x", "y", "z", "moment_x",
+                                                                   "moment_y"};
+  toml::table t{{"name", l.name},
+                {"body", s.bodies[static_cast<std::size_t>(l.body)].name},
+                {"position", l.position}};
+  switch (l.kind) {
+    case model::LoadKind::constant:
+      t.insert("type", "force");
+      for (int k = 0; k < model::kDofCount; ++k) t.insert(kComponentKeys[k], l.value[k]);
+      break;
+    case model::LoadKind::unbalance:
+      // The model keeps m·e only.
+      t.insert("type", "unbalance");
+      t.insert("unbalance", l.unbalance);
+      t.insert("phase", l.phase);
+      break;
+    case model::LoadKind::table:
+      t.insert("type", "table");
+      t.insert("time", numbers(l.table_time));
+      for (int k = 0; k < model::kDofCount; ++k) {
+        toml::array column;
+        for (const auto& row : l.table_value) column.push_back(row[k]);
+        t.insert(kComponentKeys[k], std::move(column));
+      }
+      break;
+  }
+  return t;
+}
+
 }  // namespace
 
 std::string resolved_config(const Case& c) {
   const model::System& s = c.system;
-  auto body_name = [&](int b) { return s.bodies[static_cast<size_t>(b)].name; };
+  const solver::Options& solver = c.simulation.solver;
   toml::table root;
-  root.insert("units", "SI (m, kg, s, N, rad)");
-  root.insert(
-      "simulation",
-      toml::table{{"duration", c.simulation.duration},
-                  {"sample_rate", c.simulation.sample_rate},
-                  {"integrator", solver::method_name(c.simulation.solver.method)},
-                  {"relative_tolerance", c.simulation.solver.relative_tolerance},
-                  {"absolute_tolerance", c.simulation.solver.absolute_tolerance},
-                  {"initial_state",
-                   c.simulation.initial_state == InitialState::rest ? "rest" : "equilibrium"}});
-  root.insert("gravity", numbers({s.gravity[0], s.gravity[1], s.gravity[2]}));
+  toml::table simulation{
+      {"duration", c.simulation.duration},
+      {"sample_rate", c.simulation.sample_rate},
+      {"integrator", solver::method_name(solver.method)},
+      {"relative_tolerance", solver.relative_tolerance},
+      {"absolute_tolerance", solver.absolute_tolerance},
+      {"runaway_displacement", solver.runaway_displacement},
+      {"initial_state", c.simulation.initial_state == InitialState::rest ? "rest" : "equilibrium"}};
+  if (solver.method == solver::Method::rk4) simulation.insert("step", solver.fixed_step);
+  root.insert("simulation", std::move(simulation));
+
+  // Bodies; "ground" (index 0) is implicit.
   toml::array bodies;
-  for (const model::Body& b : s.bodies) {
-    toml::array dofs;
-    for (int k = 0; k < model::kDofCount; ++k) {
-      if (b.state_index[k] >= 0) dofs.push_back(model::kDofNames[k]);
-    }
-    const char* kind = b.kind == model::BodyKind::ground ? "ground"
-                       : b.kind == model::BodyKind::base ? "base"
-                                                         : "rigid";
-    toml::table t{{"name", b.name},
-                  {"type", kind},
-                  {"dofs", dofs},
-                  {"mass", b.mass},
-                  {"diametral_inertia", b.diametral_inertia},
-                  {"polar_inertia", b.polar_inertia},
-                  {"damping", b.translational_damping},
-                  {"rotational_damping", b.rotational_damping}};
-    if (b.speed_profile >= 0) {
-      t.insert("speed", s.speed_profiles[static_cast<size_t>(b.speed_profile)].description());
-    }
-    bodies.push_back(std::move(t));
-  }
+  for (std::size_t b = 1; b < s.bodies.size(); ++b) bodies.push_back(body_table(c, b, b == 1));
   root.insert("body", std::move(bodies));
+
   toml::array connectors;
-  for (const model::BearingConnector& b : s.bearings) {
-    const char* laws[] = {"none", "viscous", "loss_factor", "power_law"};
-    connectors.push_back(toml::table{
-        {"type", "bearing"},
-        {"name", b.name},
-        {"between", toml::array{body_name(b.inner_body), body_name(b.outer_body)}},
-        {"positions", numbers({b.inner_position, b.outer_position})},
-        {"orientation", b.orientation > 0 ? "+z" : "-z"},
-        {"axial_offset", b.axial_offset},
-        {"stiffness_angle",
-         b.model.options.stiffness_angle == bearing::StiffnessAngle::free ? "free" : "actual"},
-        {"damping", laws[static_cast<int>(b.damping)]},
-        {"damping_coefficient", b.damping_coefficient},
-        {"bearing", geometry_table(b.model.geometry)}});
-    if (!b.surface.defects.empty()) {
-      connectors.back().as_table()->insert("defect", defects_to_toml(b.surface.defects));
-    }
-  }
-  for (const model::SpringDamper& sp : s.springs) {
-    connectors.push_back(toml::table{
-        {"type", sp.one_way ? "preload_spring" : "spring_damper"},
-        {"name", sp.name},
-        {"between", toml::array{body_name(sp.body_a), body_name(sp.body_b)}},
-        {"positions", numbers({sp.position_a, sp.position_b})},
-        {"stiffness", numbers({sp.stiffness[0], sp.stiffness[1], sp.stiffness[2], sp.stiffness[3],
-                               sp.stiffness[4]})},
-        {"damping",
-         numbers({sp.damping[0], sp.damping[1], sp.damping[2], sp.damping[3], sp.damping[4]})},
-        {"preload", numbers({sp.preload_force[0], sp.preload_force[1], sp.preload_force[2],
-                             sp.preload_force[3], sp.preload_force[4]})}});
-  }
-  for (const model::Gap& g : s.gaps) {
-    connectors.push_back(
-        toml::table{{"type", "gap"},
-                    {"name", g.name},
-                    {"between", toml::array{body_name(g.body_a), body_name(g.body_b)}},
-                    {"axis", model::kDofNames[g.dof]},
-                    {"side", g.side > 0 ? "+" : "-"},
-                    {"gap", g.gap},
-                    {"stiffness", g.stiffness},
-                    {"damping", g.damping}});
-  }
-  root.insert("connector", std::move(connectors));
+  for (const model::BearingConnector& b : s.bearings) connectors.push_back(bearing_table(s, b));
+  for (const model::SpringDamper& sp : s.springs) connectors.push_back(spring_table(s, sp));
+  for (const model::Gap& g : s.gaps) connectors.push_back(gap_table(s, g));
+  if (!connectors.empty()) root.insert("connector", std::move(connectors));
+
+  // Gravity as one load per axis (several gravity loads on one axis were summed when read).
   toml::array loads;
-  for (const model::Load& l : s.loads) {
-    const char* kinds[] = {"force", "unbalance", "table"};
-    loads.push_back(toml::table{
-        {"type", kinds[static_cast<int>(l.kind)]},
-        {"name", l.name},
-        {"body", body_name(l.body)},
-        {"position", l.position},
-        {"value", numbers({l.value[0], l.value[1], l.value[2], l.value[3], l.value[4]})},
-        {"unbalance", l.unbalance},
-        {"phase", l.phase}});
+  for (int axis = 0; axis < 3; ++axis) {
+    const double g = s.gravity[static_cast<std::size_t>(axis)];
+    if (g == 0.0) continue;
+    const std::string direction = std::string(g < 0.0 ? "-" : "") + model::kDofNames[axis];
+    loads.push_back(
+        toml::table{{"type", "gravity"}, {"direction", direction}, {"acceleration", std::abs(g)}});
   }
-  root.insert("load", std::move(loads));
-  if (s.excited) {
-    root.insert("excitation", toml::table{{"description", s.excitation.description()},
-                                          {"direction", model::kDofNames[s.excitation_axis]}});
-  }
+  for (const model::Load& l : s.loads) loads.push_back(load_table(s, l));
+  if (!loads.empty()) root.insert("load", std::move(loads));
+
+  // A Case built in code has no excitation table to write back: only its description.
+  const bool excitation_known = s.excited && !c.excitation_input.type.empty();
+  if (excitation_known) root.insert("excitation", excitation_table(c.excitation_input));
+
   std::ostringstream out;
-  out << "# Resolved by raceway from " << c.path << "\n" << root << "\n";
+  out << "# Resolved by raceway from " << c.path << "\n"
+      << "# SI units (m, kg, s, N, rad); catalogue bearings written out, preloads as axial\n"
+      << "# offsets, random draws as explicit values. Reads back as the same case.\n";
+  if (s.excited && !excitation_known) {
+    out << "# excitation (not written: built in code): " << s.excitation.description() << "\n";
+  }
+  out << root << "\n";
   return out.str();
 }
 

@@ -169,15 +169,32 @@ void read_off_sized(TableReader& t, int z, surface::DefectSet& set) {
   }
 }
 
+// A tilt `angle` about the axis at `axis` from x, or its components theta_x, theta_y (the form
+// the resolved configuration writes: angle·cos(axis) does not give theta_x back bit for bit).
 void read_misalignment(TableReader& t, surface::DefectSet& set) {
   const std::string ring = t.choice("ring", {"inner", "outer"});
-  const double angle = t.quantity("angle", Dimension::angle);
-  if (!(std::abs(angle) < 0.1)) {
-    t.fail("angle", "misalignment this large is outside the small-tilt model",
-           "a tilt below 0.1 rad (5.7 deg), typically a few mrad");
-  }
-  const double axis = t.quantity_or("axis", Dimension::angle, 0.0);
   auto& tilt = ring == "inner" ? set.inner_tilt : set.outer_tilt;
+  const std::string valid = "a tilt below 0.1 rad (5.7 deg), typically a few mrad";
+  const std::string too_large = "misalignment this large is outside the small-tilt model";
+  if (t.has("theta_x") || t.has("theta_y")) {
+    for (const char* key : {"angle", "axis"}) {
+      if (t.has(key)) {
+        t.fail(key, "give the tilt as angle (and axis) or as theta_x, theta_y, not both",
+               "one of the two forms");
+      }
+    }
+    const double theta_x = t.quantity_or("theta_x", Dimension::angle, 0.0);
+    const double theta_y = t.quantity_or("theta_y", Dimension::angle, 0.0);
+    if (!(std::hypot(theta_x, theta_y) < 0.1)) {
+      t.fail(t.has("theta_x") ? "theta_x" : "theta_y", too_large, valid);
+    }
+    tilt[0] += theta_x;
+    tilt[1] += theta_y;
+    return;
+  }
+  const double angle = t.quantity("angle", Dimension::angle);
+  if (!(std::abs(angle) < 0.1)) t.fail("angle", too_large, valid);
+  const double axis = t.quantity_or("axis", Dimension::angle, 0.0);
   tilt[0] += angle * std::cos(axis);
   tilt[1] += angle * std::sin(axis);
 }
@@ -305,10 +322,8 @@ toml::array defects_to_toml(const surface::DefectSet& d) {
   for (const auto& [ring, tilt] :
        {std::pair{"inner", d.inner_tilt}, std::pair{"outer", d.outer_tilt}}) {
     if (tilt[0] == 0.0 && tilt[1] == 0.0) continue;
-    out.push_back(toml::table{{"type", "misalignment"},
-                              {"ring", ring},
-                              {"angle", std::hypot(tilt[0], tilt[1])},
-                              {"axis", std::atan2(tilt[1], tilt[0])}});
+    out.push_back(toml::table{
+        {"type", "misalignment"}, {"ring", ring}, {"theta_x", tilt[0]}, {"theta_y", tilt[1]}});
   }
   for (const auto& p : d.pits) {
     toml::table t{{"type", "pit"},
@@ -325,16 +340,14 @@ toml::array defects_to_toml(const surface::DefectSet& d) {
       t.insert("width", p.profile.width);
       t.insert("depth", p.profile.depth);
     }
+    // The wall angle as given: one recovered from the profile (atan(depth/run)) would rebuild a
+    // profile off by a rounding error.
     if (p.profile.shape == surface::PitShape::trapezoid) {
-      // The wall angle from the profile: run = depth / tan β.
-      const double run = p.profile.position[1] - p.profile.position[0];
-      t.insert("wall_angle", run > 0.0 ? std::atan(p.profile.depth / run) : 0.5 * kPi);
+      t.insert("wall_angle", p.profile.wall_angle);
     }
     if (p.surface == surface::Surface::element) t.insert("element", p.element);
-    if (p.axial_extent > 0.0) {
-      t.insert("axial_position", p.axial_position);
-      t.insert("axial_extent", p.axial_extent);
-    }
+    if (p.axial_position != 0.0) t.insert("axial_position", p.axial_position);
+    if (p.axial_extent > 0.0) t.insert("axial_extent", p.axial_extent);
     out.push_back(std::move(t));
   }
   return out;

@@ -164,6 +164,7 @@ double header_unit_factor(const TableReader& table, const std::string& where,
 struct Record {
   std::vector<double> time;
   std::vector<double> acceleration;
+  std::string path;  // the file read, absolute
 };
 
 Record read_acceleration_csv(TableReader& table, const std::string& path,
@@ -253,6 +254,7 @@ Record read_acceleration_csv(TableReader& table, const std::string& path,
       table, header_where, columns[acceleration_column], Dimension::acceleration);
 
   Record record;
+  record.path = std::filesystem::absolute(resolved).lexically_normal().string();
   const size_t needed = std::max(time_column, acceleration_column) + 1;
   while (std::getline(in, line)) {
     ++line_number;
@@ -305,7 +307,7 @@ Record read_acceleration_csv(TableReader& table, const std::string& path,
 
 // ----- [body.speed] ------------------------------------------------------------------------
 
-model::SpeedProfile read_speed_profile(TableReader& table) {
+model::SpeedProfile read_speed_profile(TableReader& table, SpeedInput* input) {
   const std::initializer_list<std::string_view> all_keys = {"speed",     "start_speed", "end_speed",
                                                             "ramp_time", "start_time",  "time"};
   table.accept("type");
@@ -316,6 +318,10 @@ model::SpeedProfile read_speed_profile(TableReader& table) {
     check_keys(table, {"speed"});
     const double speed = table.quantity("speed", Dimension::angular_speed);
     table.finish();
+    if (input != nullptr) {
+      input->type = type;
+      input->speed = speed;
+    }
     return model::SpeedProfile::constant(speed);
   }
   if (type == "ramp") {
@@ -329,6 +335,13 @@ model::SpeedProfile read_speed_profile(TableReader& table) {
     const double start_time = table.quantity_or("start_time", Dimension::time, 0.0);
     if (start_time < 0.0) table.fail("start_time", "must be >= 0", "a time >= 0 s");
     table.finish();
+    if (input != nullptr) {
+      input->type = type;
+      input->start_speed = start_speed;
+      input->end_speed = end_speed;
+      input->ramp_time = ramp_time;
+      input->start_time = start_time;
+    }
     return model::SpeedProfile::ramp(start_speed, end_speed, ramp_time, start_time);
   }
   reject_inapplicable(table, type, all_keys, {"time", "speed"});
@@ -340,6 +353,11 @@ model::SpeedProfile read_speed_profile(TableReader& table) {
   require_equal_length(table, "time", time.size(), "speed", speed.size());
   require_increasing(table, "time", time, 0.0, true, "s");
   table.finish();
+  if (input != nullptr) {
+    input->type = type;
+    input->time = time;
+    input->table_speed = speed;
+  }
   return model::SpeedProfile::table(std::move(time), std::move(speed));
 }
 
@@ -370,6 +388,9 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
   const std::string direction = table.choice("direction", {"x", "y", "z"});
   const int axis = direction == "x" ? 0 : direction == "y" ? 1 : 2;
   const std::string amplitude_valid = "an acceleration > 0, e.g. \"2 g\" or 19.6 (m/s^2)";
+  ExcitationInput as_read;  // the table as read, for resolved_config
+  as_read.type = type;
+  as_read.direction = direction;
 
   if (type == "sine") {
     reject_inapplicable(table, type, all_keys, {"frequency", "amplitude", "phase"});
@@ -379,7 +400,10 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
     const double amplitude = positive(table, "amplitude", Dimension::acceleration, amplitude_valid);
     const double phase = table.quantity_or("phase", Dimension::angle, 0.0);
     table.finish();
-    return {model::BaseExcitation::sine(frequency, amplitude, phase), axis};
+    as_read.frequency = frequency;
+    as_read.amplitude = amplitude;
+    as_read.phase = phase;
+    return {model::BaseExcitation::sine(frequency, amplitude, phase), axis, std::move(as_read)};
   }
 
   if (type == "sweep") {
@@ -418,10 +442,15 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
     }
     const double amplitude = positive(table, "amplitude", Dimension::acceleration, amplitude_valid);
     table.finish();
+    as_read.amplitude = amplitude;
+    as_read.start_frequency = start;
+    as_read.stop_frequency = stop;
+    as_read.octaves_per_minute = rate;
+    as_read.sweep = up ? "up" : "down";
     return {model::BaseExcitation::sweep(
                 start, stop, rate, up ? model::SweepDirection::up : model::SweepDirection::down,
                 amplitude),
-            axis};
+            axis, std::move(as_read)};
   }
 
   if (type == "random") {
@@ -474,10 +503,13 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
       for (double& s : psd) s *= scale;
     }
     table.finish();
+    as_read.psd_frequency = frequency;
+    as_read.psd = psd;
+    as_read.seed = seed;
     try {
       return {model::BaseExcitation::random(std::move(frequency), std::move(psd), duration,
                                             sample_rate, static_cast<std::uint64_t>(seed)),
-              axis};
+              axis, std::move(as_read)};
     } catch (const std::invalid_argument& error) {
       table.fail("type", error.what());
     }
@@ -490,6 +522,8 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
   const auto column = table.optional_string("column");
   table.finish();
   Record record = read_acceleration_csv(table, path, column);
+  as_read.path = record.path;
+  as_read.column = column.value_or("");
   // Play the record from t = 0 of the run.
   const double first = record.time.front();
   for (double& t : record.time) t -= first;
@@ -503,7 +537,7 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
   }
   return {model::BaseExcitation::samples(std::move(record.time), std::move(record.acceleration),
                                          std::filesystem::path(path).filename().string()),
-          axis};
+          axis, std::move(as_read)};
 }
 
 }  // namespace raceway::config

@@ -66,6 +66,7 @@ PitProfile make_profile(PitShape shape, double width, double depth, double wall_
       if (!(wall_angle > 0.0) || wall_angle > 0.5 * kPi + 1e-12) {
         throw std::invalid_argument("a trapezoid pit's wall angle must be in (0°, 90°]");
       }
+      p.wall_angle = wall_angle;
       const double run = wall_angle >= 0.5 * kPi ? 0.0 : depth / std::tan(wall_angle);
       if (2.0 * run > width) {
         throw std::invalid_argument(

@@ -1,6 +1,5 @@
 // `raceway run`: golden runs of the shipped examples, read back from the results file.
 #include <gtest/gtest.h>
-#include <toml++/toml.h>
 
 #include <cmath>
 #include <complex>
@@ -8,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli_runner.hpp"
+#include "raceway/config/case_config.hpp"
 #include "raceway/io/results_file.hpp"
 
 namespace raceway::test {
@@ -44,13 +44,15 @@ TEST(CliRun, ShortRunWritesCompleteResultsWithUnits) {
   EXPECT_EQ(results.time.size(), 401u);
   EXPECT_EQ(results.numeric_attributes.at("complete"), 1.0);
   EXPECT_NE(results.text_attributes.at("config_text").find("[simulation]"), std::string::npos);
-  // The resolved configuration is TOML in SI with the preload offsets and geometry written out.
-  const toml::table resolved = toml::parse(results.text_attributes.at("resolved_config"));
-  EXPECT_EQ(resolved["body"][1]["name"].value_or(std::string()), "shaft");
-  EXPECT_NEAR(resolved["body"][1]["mass"].value_or(0.0), 5.5, 1e-12);
-  EXPECT_NEAR(resolved["connector"][0]["bearing"]["element_diameter"].value_or(0.0), 7.9375e-3,
-              1e-12);
-  EXPECT_GT(resolved["connector"][0]["axial_offset"].value_or(0.0), 0.0);
+  // The resolved configuration is a case in SI with the preload offsets and geometry written out:
+  // it reads back as the case that ran.
+  const config::Case resolved =
+      config::read_case_text(results.text_attributes.at("resolved_config"), "resolved_config");
+  EXPECT_EQ(resolved.system.bodies[1].name, "shaft");
+  EXPECT_NEAR(resolved.system.bodies[1].mass, 5.5, 1e-12);
+  EXPECT_NEAR(resolved.system.bearings[0].model.geometry.element_diameter, 7.9375e-3, 1e-12);
+  EXPECT_GT(resolved.system.bearings[0].axial_offset, 0.0);
+  EXPECT_EQ(resolved.simulation.duration, 0.02);
   bool found = false;
   for (const auto& c : results.channels) {
     if (c.name == "shaft.x") {

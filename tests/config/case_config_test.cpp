@@ -70,6 +70,21 @@ InputError error_of(const std::string& from, const std::string& to,
   return InputError({}, "", "", "");
 }
 
+TEST(CaseConfig, UnbalanceIsMassTimesEccentricityOrGivenAsTheProduct) {
+  std::string text = example("thesis_5dof_defects.toml");
+  const Case with_mass = read_case_text(text, "case.toml");
+  const std::string from = "mass = \"2 g\"\neccentricity = \"10 mm\"";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "unbalance = 2e-5");
+  const Case with_product = read_case_text(text, "case.toml");
+  ASSERT_EQ(with_mass.system.loads.size(), with_product.system.loads.size());
+  EXPECT_DOUBLE_EQ(with_mass.system.loads.back().unbalance, 2e-5);
+  EXPECT_DOUBLE_EQ(with_product.system.loads.back().unbalance, 2e-5);
+  const auto e = error_of("eccentricity = \"10 mm\"", "eccentricity = \"10 mm\"\nunbalance = 2e-5",
+                          "thesis_5dof_defects.toml");
+  EXPECT_NE(e.problem().find("not both"), std::string::npos) << e.what();
+}
+
 TEST(CaseConfig, UnknownBodyInConnector) {
   const auto e = error_of("between = [\"shaft\", \"ground\"]\npositions = [\"-100 mm\"",
                           "between = [\"shaf\", \"ground\"]\npositions = [\"-100 mm\"");

@@ -151,6 +151,11 @@ TEST(DefectConfig, RejectsBadInputNamingKeyAndValid) {
   expect_rejected("type = \"off_sized\"\nelements = [1]\n", "diameter_deviation", "exactly one");
   expect_rejected("type = \"misalignment\"\nring = \"inner\"\nangle = \"10 deg\"\n", "angle",
                   "0.1 rad");
+  expect_rejected("type = \"misalignment\"\nring = \"inner\"\ntheta_y = \"0.2 rad\"\n", "theta_y",
+                  "0.1 rad");
+  expect_rejected(
+      "type = \"misalignment\"\nring = \"inner\"\nangle = \"1 mrad\"\ntheta_x = \"1 mrad\"\n",
+      "angle", "not both");
   expect_rejected(
       "type = \"pit\"\nsurface = \"outer_race\"\nshape = \"step\"\nwidth = \"1 mm\"\n"
       "depth = \"1 um\"\ndepht = 3\n",

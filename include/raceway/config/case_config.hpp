@@ -28,6 +28,39 @@ struct SimulationSettings {
   InitialState initial_state = InitialState::equilibrium;
 };
 
+/// A [body.speed] table as read, in SI with its defaults. The profile keeps only its knots (a ramp
+/// starting at t₀ > 0 keeps t₀ + ramp_time, not ramp_time), so resolved_config writes this.
+struct SpeedInput {
+  std::string type;                 ///< "constant", "ramp" or "table"
+  double speed = 0.0;               ///< constant [rad/s]
+  double start_speed = 0.0;         ///< ramp [rad/s]
+  double end_speed = 0.0;           ///< ramp [rad/s]
+  double ramp_time = 0.0;           ///< ramp [s]
+  double start_time = 0.0;          ///< ramp [s]
+  std::vector<double> time;         ///< table [s]
+  std::vector<double> table_speed;  ///< table [rad/s]
+};
+
+/// An [excitation] table as read, in SI with its defaults. The model keeps what the run needs
+/// (ω rather than f, the synthesised random motion rather than its table), so resolved_config
+/// writes this.
+struct ExcitationInput {
+  std::string type;              ///< "sine", "sweep", "random", "file"; "" = no excitation
+  std::string direction;         ///< "x", "y" or "z"
+  double frequency = 0.0;        ///< sine [Hz]
+  double amplitude = 0.0;        ///< sine, sweep [m/s^2]
+  double phase = 0.0;            ///< sine [rad]
+  double start_frequency = 0.0;  ///< sweep [Hz]
+  double stop_frequency = 0.0;   ///< sweep [Hz]
+  double octaves_per_minute = 0.0;
+  std::string sweep;                  ///< sweep: "up" or "down"
+  std::vector<double> psd_frequency;  ///< random [Hz]
+  std::vector<double> psd;            ///< random [(m/s^2)^2/Hz], scaled to `rms` when given
+  long long seed = 1;                 ///< random
+  std::string path;                   ///< file: the record, as an absolute path
+  std::string column;                 ///< file: "" = the only column besides time
+};
+
 struct Case {
   std::string path;         ///< the case file as given
   std::string config_text;  ///< its text (stored in the results)
@@ -36,6 +69,9 @@ struct Case {
   /// Per state DOF: displacement and velocity added to the initial state (a release test).
   std::vector<double> initial_offset;    ///< (n)
   std::vector<double> initial_velocity;  ///< (n)
+  /// What the model cannot tell back exactly, for resolved_config.
+  std::vector<SpeedInput> speed_inputs;  ///< one per system.speed_profiles
+  ExcitationInput excitation_input;      ///< type "" when the case has no [excitation]
 };
 
 /// Command-line overrides of [simulation] values (nullopt = keep the file's).
@@ -46,9 +82,12 @@ struct CaseOverrides {
 
 Case read_case(const std::string& path, const CaseOverrides& overrides = {});
 
-/// The case as Raceway understood it, as TOML in SI units: defaults filled in, catalogue
-/// bearings written out with their source, preload offsets resolved. Stored in every results
-/// file next to the text the user wrote, so a result can be reproduced without the catalogue.
+/// The case as Raceway understood it, as a case file in SI units: defaults filled in, catalogue
+/// bearings written out with their source, preloads as the axial offsets they resolve to, random
+/// waviness as its drawn orders and phases, measured records by absolute path. Stored in every
+/// results file next to the text the user wrote. It reads back (read_case_text) as the same
+/// System and settings, so a run of it records bit-identical channels, and resolved_config of
+/// that case is this text again.
 std::string resolved_config(const Case& c);
 
 /// Same from text in memory (tests); `origin` names it in messages, and relative file paths in

@@ -21,19 +21,21 @@
 // the chosen type are errors.
 #pragma once
 
+#include "raceway/config/case_config.hpp"
 #include "raceway/config/table_reader.hpp"
 #include "raceway/model/base_excitation.hpp"
 #include "raceway/model/speed_profile.hpp"
 
 namespace raceway::config {
 
-/// Read a [body.speed] table (calls table.finish()).
-model::SpeedProfile read_speed_profile(TableReader& table);
+/// Read a [body.speed] table (calls table.finish()); `input` (if given) receives it as read.
+model::SpeedProfile read_speed_profile(TableReader& table, SpeedInput* input = nullptr);
 
-/// A base excitation and the axis it acts along.
+/// A base excitation, the axis it acts along, and the table as read.
 struct ExcitationSpec {
   model::BaseExcitation excitation;
   int axis;  ///< 0 = x, 1 = y, 2 = z
+  ExcitationInput input;
 };
 
 /// Read an [excitation] table (calls table.finish()). `duration` [s] and `sample_rate` [Hz] of

@@ -43,6 +43,7 @@ struct PitProfile {
   PitShape shape = PitShape::step;
   double width = 0.0;            ///< w, extent at the surface [m]
   double depth = 0.0;            ///< d, largest depth [m]
+  double wall_angle = 0.0;       ///< β [rad], trapezoid only: as given (to write the pit back)
   std::vector<double> position;  ///< s of each vertex from the pit centre [m]
   std::vector<double> value;     ///< p at each vertex [m]
 };
