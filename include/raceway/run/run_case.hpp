@@ -1,5 +1,5 @@
-// Running one dynamics case (DESIGN.md §1, the layer between io/signal and app): the initial
-// state, the recorded channels and their values at each output time, and the run-level
+// Running one dynamics case (DESIGN.md §1, above config, io and signal, below app and sweep): the
+// initial state, the recorded channels and their values at each output time, and the run-level
 // attributes (natural frequencies, wave-passage frequencies). `raceway run` hands every row to a
 // io::ResultsWriter; a sweep keeps the columns its outputs need in memory. Both see the same
 // rows, so a sweep case and `raceway run` of its case text record the same numbers.
