@@ -29,7 +29,7 @@ std::string trim(std::string_view s) {
   return std::string(s);
 }
 
-// A case name (bodies, connectors: letters, digits, '_', '-'; case_config.cpp checks_name).
+// A case name (bodies, connectors: letters, digits, '_', '-'; checked_name in case_config.cpp).
 bool is_name(std::string_view text) {
   return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) {
     return std::isalnum(c) || c == '_' || c == '-';
