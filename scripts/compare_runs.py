@@ -93,7 +93,14 @@ def main():
         for case in run_examples():
             a = pathlib.Path(tmp) / f"{case.stem}.before.h5"
             b = pathlib.Path(tmp) / f"{case.stem}.after.h5"
-            run(args.before, case, a, args.duration)
+            try:
+                run(args.before, case, a, args.duration)
+            except subprocess.CalledProcessError as error:
+                if error.returncode != 2:
+                    raise
+                # Exit 2 = bad input: an example of a feature the old executable lacks.
+                print(f"{case.name:32s} new (the before executable cannot read it)")
+                continue
             run(args.after, case, b, args.duration)
             problems, notes = compare(a, b)
             status = "identical" if not problems else "DIFFERENT"

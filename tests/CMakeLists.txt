@@ -12,3 +12,10 @@ target_compile_definitions(raceway_tests PRIVATE
   RACEWAY_CLI_PATH="$<TARGET_FILE:raceway_cli>"
   RACEWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(raceway_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The one-way house of DESIGN.md §1/§6 (layers include only lower ones; toml++ only in config/).
+find_program(RACEWAY_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(RACEWAY_PYTHON3)
+  add_test(NAME Layering.OneWayHouse
+           COMMAND ${RACEWAY_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_layering.py ${PROJECT_SOURCE_DIR})
+endif()

@@ -16,8 +16,8 @@
 #include "raceway/analysis/fault_families.hpp"
 #include "raceway/analysis/signal_analysis.hpp"
 #include "raceway/analysis/stored_frequencies.hpp"
+#include "raceway/config/catalogue.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/io/bearing_config.hpp"
 #include "raceway/io/signal_input.hpp"
 #include "raceway/signal/spectrum.hpp"
 #include "raceway/signal/statistics.hpp"
@@ -129,7 +129,7 @@ std::vector<double> order_speed(const Options& o, const io::SampledSignal& input
 void run_orders(const Options& o, const io::SampledSignal& input) {
   const std::vector<double> speed_hz = order_speed(o, input);
   std::optional<geometry::BearingGeometry> bearing;
-  if (!o.bearing.empty()) bearing = io::resolve_bearing(o.bearing);
+  if (!o.bearing.empty()) bearing = config::resolve_bearing(o.bearing);
   analysis::OrderAnalysis result;
   try {
     result =
@@ -194,7 +194,7 @@ std::optional<analysis::BearingAtSpeed> label_bearing(const Options& o,
     }
     return analysis::bearing_of_results_file(input);
   }
-  analysis::BearingAtSpeed labels{io::resolve_bearing(o.bearing), 0.0};
+  analysis::BearingAtSpeed labels{config::resolve_bearing(o.bearing), 0.0};
   if (!o.speed.empty()) {
     labels.shaft_hz = parse_option_quantity(o.speed, units::Dimension::angular_speed, "--speed") /
                       (2.0 * units::pi);

@@ -3,18 +3,18 @@
 
 #include <fmt/core.h>
 
+#include "raceway/config/bearing_config.hpp"
+#include "raceway/config/table_reader.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/io/bearing_config.hpp"
-#include "raceway/io/table_reader.hpp"
 
 namespace raceway::config {
 
 std::vector<BearingConnectorSummary> bearing_connectors(const std::string& case_text,
                                                         const std::string& origin) {
-  const toml::table root_table = io::parse_toml_text(case_text, origin);
-  io::TableReader root(root_table, origin, "");
+  const toml::table root_table = config::parse_toml_text(case_text, origin);
+  config::TableReader root(root_table, origin, "");
   std::vector<BearingConnectorSummary> out;
-  for (io::TableReader& connector : root.table_list("connector")) {
+  for (config::TableReader& connector : root.table_list("connector")) {
     // Only the keys this summary needs are read; the rest is the case reader's to check.
     try {
       if (connector.optional_string("type") != "bearing") continue;
@@ -42,7 +42,7 @@ std::vector<BearingConnectorSummary> bearing_connectors(const std::string& case_
             "a table with catalogue = \"NAME\" or type, elements, element_diameter, ...");
       }
       // As the case reader does: the connector's own table and the built-in catalogue.
-      summary.bearing = io::read_bearing(*bearing_table, io::Catalogue::builtin());
+      summary.bearing = config::read_bearing(*bearing_table, config::Catalogue::builtin());
     } catch (const std::exception& error) {  // InputError, or a geometry the model rejects
       summary.error = error.what();
     }

@@ -10,7 +10,7 @@
 #include <numbers>
 
 #include "raceway/core/error.hpp"
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/catalogue.hpp"
 
 namespace raceway::analysis {
 namespace {
@@ -20,7 +20,7 @@ constexpr double kShaftHz = 1797.0 / 60.0;
 constexpr double kLine = 0.5;  // [m/s^2] at BPFO
 
 double bpfo() {
-  return kinematics::defect_frequencies(io::resolve_bearing("SKF 6205-2RS JEM"), kShaftHz).bpfo;
+  return kinematics::defect_frequencies(config::resolve_bearing("SKF 6205-2RS JEM"), kShaftHz).bpfo;
 }
 
 // `samples` at 10 kHz: shaft x, y (static offset + an orbit), velocities, acceleration x with

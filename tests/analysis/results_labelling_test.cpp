@@ -9,7 +9,7 @@
 #include <numbers>
 #include <string>
 
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/catalogue.hpp"
 
 namespace raceway::analysis {
 namespace {
@@ -69,7 +69,7 @@ TEST(FindLabelling, BearingFromStoredConfigAndMedianSpeed) {
   const auto l = find_labelling(data, data.time.size(), why_not);
   ASSERT_TRUE(l) << why_not;
   EXPECT_EQ(l->connector, "drive_end");
-  EXPECT_EQ(l->bearing.name, io::resolve_bearing("SKF 6205-2RS JEM").name);
+  EXPECT_EQ(l->bearing.name, config::resolve_bearing("SKF 6205-2RS JEM").name);
   // The median is the steady speed, not the mean of ramp and plateau.
   EXPECT_DOUBLE_EQ(l->shaft_hz, 1797.0 / 60.0);
   EXPECT_TRUE(l->speed_varies);

@@ -9,7 +9,7 @@
 
 #include "raceway/analysis/fault_families.hpp"
 #include "raceway/analysis/stored_frequencies.hpp"
-#include "raceway/io/bearing_config.hpp"
+#include "raceway/config/catalogue.hpp"
 
 namespace raceway::analysis {
 namespace {
@@ -32,7 +32,7 @@ io::SampledSignal record(std::initializer_list<std::pair<double, double>> lines)
 }
 
 const geometry::BearingGeometry& cwru_bearing() {
-  static const auto b = io::resolve_bearing("SKF 6205-2RS JEM");
+  static const auto b = config::resolve_bearing("SKF 6205-2RS JEM");
   return b;
 }
 

@@ -148,7 +148,7 @@ TEST(CliSweep, SweepOverAMaxwellMountResumesBitIdentical) {
 key = "simulation.duration"
 values = ["0.5 s"]
 [[sweep.axis]]
-key = "connector[1].damping"
+key = "connector[mount_arm].damping"
 logspace = ["40 N*s/m", "4000 N*s/m", 40]
 [[sweep.output]]
 type = "rms"

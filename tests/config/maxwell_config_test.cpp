@@ -6,10 +6,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "raceway/config/case_config.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/io/case_config.hpp"
 
-namespace raceway::io {
+namespace raceway::config {
 namespace {
 
 std::string mount_text() {
@@ -48,4 +48,4 @@ TEST(MaxwellConfig, MissingDampingNamesTheKey) {
 }
 
 }  // namespace
-}  // namespace raceway::io
+}  // namespace raceway::config

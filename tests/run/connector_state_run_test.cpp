@@ -6,17 +6,17 @@
 
 #include <cmath>
 
-#include "raceway/io/case_config.hpp"
+#include "raceway/config/case_config.hpp"
 #include "raceway/run/run_case.hpp"
 
 namespace raceway::run {
 namespace {
 
 TEST(ConnectorStateRun, MaxwellMountStartsRelaxedAtEquilibrium) {
-  io::CaseOverrides shorter;
+  config::CaseOverrides shorter;
   shorter.duration = 0.01;
-  const io::Case c =
-      io::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/viscoelastic_mount.toml", shorter);
+  const config::Case c = config::read_case(
+      std::string(RACEWAY_SOURCE_DIR) + "/examples/viscoelastic_mount.toml", shorter);
   CaseRun run(c);
   const auto& channels = run.channels();
   const auto column = [&](const std::string& name) {

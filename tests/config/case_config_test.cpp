@@ -1,4 +1,4 @@
-#include "raceway/io/case_config.hpp"
+#include "raceway/config/case_config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include "raceway/core/error.hpp"
 #include "raceway/statics/bearing_set.hpp"
 
-namespace raceway::io {
+namespace raceway::config {
 namespace {
 
 std::string example(const std::string& name) {
@@ -68,6 +68,21 @@ InputError error_of(const std::string& from, const std::string& to,
   }
   ADD_FAILURE() << "no error after replacing " << from << " by " << to;
   return InputError({}, "", "", "");
+}
+
+TEST(CaseConfig, UnbalanceIsMassTimesEccentricityOrGivenAsTheProduct) {
+  std::string text = example("thesis_5dof_defects.toml");
+  const Case with_mass = read_case_text(text, "case.toml");
+  const std::string from = "mass = \"2 g\"\neccentricity = \"10 mm\"";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "unbalance = 2e-5");
+  const Case with_product = read_case_text(text, "case.toml");
+  ASSERT_EQ(with_mass.system.loads.size(), with_product.system.loads.size());
+  EXPECT_DOUBLE_EQ(with_mass.system.loads.back().unbalance, 2e-5);
+  EXPECT_DOUBLE_EQ(with_product.system.loads.back().unbalance, 2e-5);
+  const auto e = error_of("eccentricity = \"10 mm\"", "eccentricity = \"10 mm\"\nunbalance = 2e-5",
+                          "thesis_5dof_defects.toml");
+  EXPECT_NE(e.problem().find("not both"), std::string::npos) << e.what();
 }
 
 TEST(CaseConfig, UnknownBodyInConnector) {
@@ -137,4 +152,4 @@ TEST(CaseConfig, FixedStepOnlyForRk4) {
 }
 
 }  // namespace
-}  // namespace raceway::io
+}  // namespace raceway::config

@@ -1,4 +1,4 @@
-#include "raceway/sweep/sweep_spec.hpp"
+#include "raceway/config/sweep_file.hpp"
 
 #include <fmt/core.h>
 
@@ -9,15 +9,15 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 
+#include "raceway/config/case_config.hpp"
+#include "raceway/config/table_reader.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/io/case_config.hpp"
-#include "raceway/io/table_reader.hpp"
-#include "raceway/run/run_case.hpp"
 
-namespace raceway::sweep {
+namespace raceway::config {
 namespace {
 
 // More cases than this is a typo in a count, not a study (1e7 cases of 1 ms each is 3 hours).
@@ -29,7 +29,15 @@ std::string trim(std::string_view s) {
   return std::string(s);
 }
 
-// "body[0].speed.speed" → {body,0} {speed} {speed}; empty on a malformed key.
+// A case name (bodies, connectors: letters, digits, '_', '-'; checked_name in case_config.cpp).
+bool is_name(std::string_view text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '_' || c == '-';
+  });
+}
+
+// "body[0].speed.speed" → {body,0} {speed} {speed}; "connector[front].preload" →
+// {connector,"front"} {preload}; empty on a malformed key.
 std::vector<KeySegment> parse_key(std::string_view key) {
   std::vector<KeySegment> out;
   std::size_t i = 0;
@@ -40,18 +48,22 @@ std::vector<KeySegment> parse_key(std::string_view key) {
     const std::size_t bracket = part.find('[');
     if (bracket != std::string_view::npos) {
       if (part.back() != ']') return {};
-      const std::string_view digits = part.substr(bracket + 1, part.size() - bracket - 2);
-      long long index = -1;
-      const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
-      if (ec != std::errc() || end != digits.data() + digits.size() || index < 0) return {};
-      segment.index = index;
+      const std::string_view inside = part.substr(bracket + 1, part.size() - bracket - 2);
+      const bool digits = !inside.empty() && std::all_of(inside.begin(), inside.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c));
+      });
+      if (digits) {
+        const auto [end, ec] =
+            std::from_chars(inside.data(), inside.data() + inside.size(), segment.index);
+        if (ec != std::errc() || end != inside.data() + inside.size()) return {};
+      } else if (is_name(inside)) {
+        segment.name = std::string(inside);
+      } else {
+        return {};
+      }
       part = part.substr(0, bracket);
     }
-    if (part.empty()) return {};
-    for (char c : part) {
-      const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-      if (!ok) return {};
-    }
+    if (!is_name(part)) return {};
     segment.key = std::string(part);
     out.push_back(std::move(segment));
     if (dot == std::string_view::npos) break;
@@ -66,14 +78,47 @@ std::string segment_text(const std::vector<KeySegment>& path, std::size_t upto) 
     if (k > 0) s += '.';
     s += path[k].key;
     if (path[k].index >= 0) s += fmt::format("[{}]", path[k].index);
+    if (!path[k].name.empty()) s += "[" + path[k].name + "]";
   }
   return s;
+}
+
+// What stops an override: the problem and what would be valid ("" = no problem).
+struct OverrideProblem {
+  std::string problem;
+  std::string valid;
+};
+
+// The entry of `array` (the base case's `key` array of tables) whose `name` is `name`; the
+// problem names the valid names otherwise.
+std::optional<std::size_t> find_named(const toml::array& array, const std::string& key,
+                                      const std::string& name, OverrideProblem& problem) {
+  std::set<std::string> names;
+  std::string listed;
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    const toml::table* entry = array.get(i)->as_table();
+    const auto entry_name = entry != nullptr ? entry->get_as<std::string>("name") : nullptr;
+    if (entry_name == nullptr) continue;
+    if (entry_name->get() == name) return i;
+    names.insert(entry_name->get());
+    listed += fmt::format("{}\"{}\"", listed.empty() ? "" : ", ", entry_name->get());
+  }
+  const std::string near = closest_match(name, names);
+  problem.problem = fmt::format("the base case has no {} named \"{}\"{}", key, name,
+                                near.empty() ? "" : "; did you mean \"" + near + "\"?");
+  problem.valid =
+      names.empty()
+          ? fmt::format("{}[i] with 0 <= i < {} (no {} entry of the base case has a name)", key,
+                        array.size(), key)
+          : fmt::format("{}[NAME] with NAME one of {}, or {}[i] with 0 <= i < {}", key, listed, key,
+                        array.size());
+  return std::nullopt;
 }
 
 // Write `value` over the node at `path` in `root`. Every table and array on the way must exist
 // (a sweep varies what the base case has, so a misspelt key is an error, not a new table); only
 // the last key may be new, since most case keys have defaults and need not be in the base.
-// Returns "" on success, else what is missing.
+// An empty problem on success, else what is missing.
 // Tables inside an override value were inline in the sweep file ({...}); printed inline, a
 // long one is broken over lines by toml++'s formatter, which TOML 1.0 does not allow. As
 // standard tables ([a.b], [[a.b]]) they print as any base-case table does.
@@ -86,8 +131,8 @@ void make_standard_tables(toml::node& node) {
   }
 }
 
-std::string apply_override(toml::table& root, const std::vector<KeySegment>& path,
-                           const toml::node& given) {
+OverrideProblem apply_override(toml::table& root, const std::vector<KeySegment>& path,
+                               const toml::node& given) {
   std::unique_ptr<toml::node> copy = given.visit([](const auto& v) -> std::unique_ptr<toml::node> {
     return std::make_unique<std::decay_t<decltype(v)>>(v);
   });
@@ -98,37 +143,48 @@ std::string apply_override(toml::table& root, const std::vector<KeySegment>& pat
     const KeySegment& s = path[k];
     const bool last = k + 1 == path.size();
     toml::node* node = table->get(s.key);
-    if (s.index < 0) {
+    if (s.index < 0 && s.name.empty()) {
       if (last) {
         table->insert_or_assign(s.key, value);
         return {};
       }
       if (node == nullptr || !node->is_table()) {
-        return fmt::format("the base case has no table {}", segment_text(path, k));
+        return {fmt::format("the base case has no table {}", segment_text(path, k)),
+                "keys of the base case (only the last key of the path may be new)"};
       }
       table = node->as_table();
       continue;
     }
     toml::array* array = node != nullptr ? node->as_array() : nullptr;
+    const std::string array_text =
+        segment_text(path, k).substr(0, segment_text(path, k).rfind('['));
     if (array == nullptr) {
-      return fmt::format("the base case has no array {}",
-                         segment_text(path, k).substr(0, segment_text(path, k).rfind('[')));
+      return {fmt::format("the base case has no array {}", array_text),
+              "[i] or [NAME] after an array of tables of the base case, e.g. body[0]"};
     }
-    if (static_cast<std::size_t>(s.index) >= array->size()) {
-      return fmt::format("{} is out of range: the base case has {} entries of {}",
-                         segment_text(path, k), array->size(), s.key);
+    std::size_t index = static_cast<std::size_t>(s.index);
+    if (!s.name.empty()) {
+      OverrideProblem problem;
+      const auto named = find_named(*array, array_text, s.name, problem);
+      if (!named) return problem;
+      index = *named;
+    } else if (index >= array->size()) {
+      return {fmt::format("{} is out of range: the base case has {} entries of {}",
+                          segment_text(path, k), array->size(), s.key),
+              fmt::format("{}[i] with 0 <= i < {}", array_text, array->size())};
     }
-    toml::node& element = *array->get(static_cast<std::size_t>(s.index));
+    toml::node& element = *array->get(index);
     if (last) {
-      array->replace(array->cbegin() + s.index, value);
+      array->replace(array->cbegin() + static_cast<std::ptrdiff_t>(index), value);
       return {};
     }
     if (!element.is_table()) {
-      return fmt::format("{} is not a table in the base case", segment_text(path, k));
+      return {fmt::format("{} is not a table in the base case", segment_text(path, k)),
+              "a path through tables of the base case"};
     }
     table = element.as_table();
   }
-  return "empty key";
+  return {"empty key", "a dotted key path"};
 }
 
 std::string node_toml(const toml::node& node) {
@@ -215,7 +271,7 @@ struct RangeSpec {
   std::size_t count = 0;
 };
 
-RangeSpec read_range(io::TableReader& axis, const toml::table& raw, const std::string& kind) {
+RangeSpec read_range(TableReader& axis, const toml::table& raw, const std::string& kind) {
   axis.accept(kind);
   const toml::array* a = raw.get(kind)->as_array();
   const std::string valid =
@@ -264,12 +320,15 @@ OutputType parse_output_type(const std::string& s) {
   return OutputType::rms;
 }
 
-// "2*bpfo", "bpfo", "0.5 * ftf" → multiple and family; false when not of that form.
+// "2*outer", "inner", "0.5 * cage" → multiple and family; false when not of that form. The
+// frequency names of earlier sweep files (bpfo, bpfi, 2bsf, ftf, f_shaft, and bpf, the ball
+// passage frequency = BPFO) stay valid spellings of the same families.
 bool parse_family(const std::string& text, double& multiple, Family& family) {
   static const std::pair<const char*, Family> families[] = {
-      {"f_shaft", Family::f_shaft}, {"ftf", Family::ftf}, {"bpfo", Family::bpfo},
-      {"bpfi", Family::bpfi},       {"bsf", Family::bsf}, {"2bsf", Family::element_defect},
-      {"bpf", Family::bpfo}};
+      {"outer", Family::outer},  {"inner", Family::inner}, {"element", Family::element},
+      {"cage", Family::cage},    {"shaft", Family::shaft}, {"bsf", Family::ball_spin},
+      {"bpfo", Family::outer},   {"bpf", Family::outer},   {"bpfi", Family::inner},
+      {"2bsf", Family::element}, {"ftf", Family::cage},    {"f_shaft", Family::shaft}};
   std::string name = trim(text);
   multiple = 1.0;
   const std::size_t star = name.find('*');
@@ -311,23 +370,6 @@ std::uint64_t fnv1a(std::string_view bytes, std::uint64_t seed) {
   return h;
 }
 
-std::string SweepPlan::case_text(std::size_t index) const {
-  if (index < case_texts.size()) return case_texts[index];
-  toml::table table = *base;
-  for (std::size_t a = 0; a < axes.size(); ++a) {
-    const toml::node& value = *axes[a].values.get(value_index[index][a]);
-    const std::string problem = apply_override(table, axes[a].path, value);
-    if (!problem.empty()) {
-      throw InputError({path, 0}, axes[a].key, node_toml(value),
-                       fmt::format("in {}: {}", case_description(index), problem));
-    }
-  }
-  std::ostringstream out;
-  out << "# " << case_description(index) << " of sweep " << path << "\n";
-  out << table << "\n";
-  return out.str();
-}
-
 std::string SweepPlan::case_description(std::size_t index) const {
   std::string s = fmt::format("case {}", index);
   std::string inner;
@@ -343,23 +385,50 @@ std::string SweepPlan::case_description(std::size_t index) const {
   return s;
 }
 
-SweepPlan read_sweep(const std::string& path) {
-  (void)io::parse_toml_file(path);  // a missing file or a syntax error, with its line
-  return read_sweep_text(read_text_file(path), path);
+namespace {
+
+// Case `index`: the base case with that case's axis values written over it (`axis_values[a]` are
+// the values of plan.axes[a], as TOML).
+// `key_lines` are the lines of the axes' keys in the sweep file, for messages.
+std::string build_case_text(const SweepPlan& plan, const toml::table& base,
+                            const std::vector<toml::array>& axis_values,
+                            const std::vector<int>& key_lines, std::size_t index) {
+  toml::table table = base;
+  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+    const toml::node& value = *axis_values[a].get(plan.value_index[index][a]);
+    const OverrideProblem problem = apply_override(table, plan.axes[a].path, value);
+    if (!problem.problem.empty()) {
+      throw InputError({plan.path, key_lines[a]}, plan.axes[a].key, node_toml(value),
+                       fmt::format("in {}: {}", plan.case_description(index), problem.problem),
+                       problem.valid);
+    }
+  }
+  std::ostringstream out;
+  out << "# " << plan.case_description(index) << " of sweep " << plan.path << "\n";
+  out << table << "\n";
+  return out.str();
 }
 
-SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
+}  // namespace
+
+SweepPlan read_sweep(const std::string& path, const RecordedChannels& recorded_channels) {
+  (void)parse_toml_file(path);  // a missing file or a syntax error, with its line
+  return read_sweep_text(read_text_file(path), path, recorded_channels);
+}
+
+SweepPlan read_sweep_text(const std::string& text, const std::string& path,
+                          const RecordedChannels& recorded_channels) {
   SweepPlan plan;
   plan.path = path;
   plan.text = text;
-  const toml::table root_table = io::parse_toml_text(text, path);
-  io::TableReader root(root_table, path, "");
+  const toml::table root_table = parse_toml_text(text, path);
+  TableReader root(root_table, path, "");
   auto sweep_reader = root.table("sweep");
   if (!sweep_reader) {
     throw InputError({path, 1}, "sweep", "", "no [sweep] table",
                      "a [sweep] table with base = \"case.toml\" and [[sweep.axis]] entries");
   }
-  io::TableReader& sweep = *sweep_reader;
+  TableReader& sweep = *sweep_reader;
   const toml::table& sweep_raw = *root_table.get("sweep")->as_table();
 
   // Base case, relative to the sweep file.
@@ -374,8 +443,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
                "a case file (TOML), relative to the sweep file");
   }
   plan.base_text = read_text_file(plan.base_path);
-  plan.base =
-      std::make_shared<const toml::table>(io::parse_toml_text(plan.base_text, plan.base_path));
+  const toml::table base_table = parse_toml_text(plan.base_text, plan.base_path);
   plan.combination = sweep.optional_choice("combination", {"grid", "zip"}).value_or("grid");
   const auto seed = sweep.optional_integer("seed");
   if (seed && *seed < 0) sweep.fail("seed", "negative seed", "an integer >= 0");
@@ -383,24 +451,29 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
   plan.hash = fnv1a(plan.base_text, fnv1a(text));
 
   // Axes.
-  std::vector<io::TableReader> axis_readers = sweep.table_list("axis");
+  std::vector<TableReader> axis_readers = sweep.table_list("axis");
   if (axis_readers.empty()) {
     sweep.fail("axis", "no [[sweep.axis]]", "at least one [[sweep.axis]] with key and values");
   }
   const toml::array& axis_raw = *sweep_raw.get("axis")->as_array();
+  std::vector<toml::array> axis_values;  // [axis]: the values of plan.axes[a] as TOML
+  std::vector<int> key_lines;            // [axis]: line of its key in the sweep file
   int lhs_group = -1;
   std::size_t lhs_count = 0;
   std::set<std::string> keys;
   for (std::size_t a = 0; a < axis_readers.size(); ++a) {
-    io::TableReader& r = axis_readers[a];
+    TableReader& r = axis_readers[a];
     const toml::table& raw = *axis_raw.get(a)->as_table();
     Axis axis;
+    toml::array values;  // this axis' values, kept as TOML until the case texts are built
     axis.key = r.string("key");
+    key_lines.push_back(r.location("key").line);
     axis.path = parse_key(axis.key);
     if (axis.path.empty()) {
       r.fail("key", "not a dotted key path",
-             "keys of the base case joined by '.', [i] for an entry of an array of tables, e.g. "
-             "\"body[0].speed.speed\"");
+             "keys of the base case joined by '.', [i] or [NAME] for an entry of an array of "
+             "tables (the entry whose name is NAME), e.g. \"body[0].speed.speed\" or "
+             "\"connector[front].preload\"");
     }
     if (!keys.insert(axis.key).second) r.fail("key", "the same key is varied twice");
     const char* kinds[] = {"values", "linspace", "logspace", "random", "latin_hypercube"};
@@ -422,11 +495,11 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
     axis.group = static_cast<int>(a);
     if (kind == "values") {
       r.accept("values");
-      const toml::array* values = raw.get("values")->as_array();
-      if (values == nullptr || values->empty()) {
+      const toml::array* given_values = raw.get("values")->as_array();
+      if (given_values == nullptr || given_values->empty()) {
         r.fail("values", "expected a non-empty array", "an array of TOML values");
       }
-      axis.values = *values;
+      values = *given_values;
     } else {
       const RangeSpec range = read_range(r, raw, kind);
       const std::size_t n = range.count;
@@ -440,7 +513,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
             const double f = static_cast<double>(k) / static_cast<double>(n - 1);
             v = kind == "linspace" ? from + (to - from) * f : from * std::pow(to / from, f);
           }
-          push_number(axis.values, v, range.from.unit);
+          push_number(values, v, range.from.unit);
         }
       } else {
         // Each random axis has its own stream: the seed and the axis position, mixed.
@@ -466,7 +539,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
           const double u = kind == "random" ? rng.uniform()
                                             : (static_cast<double>(stratum[k]) + rng.uniform()) /
                                                   static_cast<double>(n);
-          push_number(axis.values, from + (to - from) * u, range.from.unit);
+          push_number(values, from + (to - from) * u, range.from.unit);
         }
       }
     }
@@ -477,8 +550,8 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
              "labels = [one text per value] and label = \"column name\"");
     }
     if (labels) {
-      if (labels->size() != axis.values.size()) {
-        r.fail("labels", fmt::format("{} labels for {} values", labels->size(), axis.values.size()),
+      if (labels->size() != values.size()) {
+        r.fail("labels", fmt::format("{} labels for {} values", labels->size(), values.size()),
                "one label per value");
       }
       if (label->empty() || label->find('/') != std::string::npos) {
@@ -488,7 +561,9 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
       axis.labels = *labels;
     }
     r.finish();
+    for (const toml::node& v : values) axis.values.push_back(node_toml(v));
     plan.axes.push_back(std::move(axis));
+    axis_values.push_back(std::move(values));
   }
 
   // Combination: the axes of one group vary together; groups form a grid (last fastest) or a zip.
@@ -541,12 +616,12 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
   for (const Axis& axis : plan.axes) {
     ParameterColumn column;
     column.key = axis.key;
-    const auto numbers = numeric_values(axis.values);
+    const auto numbers = numeric_values(axis_values[&axis - plan.axes.data()]);
     column.numeric = numbers.has_value();
     if (numbers) column.unit = numbers->second;
     for (std::size_t i = 0; i < plan.case_count; ++i) {
       const std::size_t k = plan.value_index[i][&axis - plan.axes.data()];
-      column.texts.push_back(node_toml(*axis.values.get(k)));
+      column.texts.push_back(axis.values[k]);
       if (numbers) column.numbers.push_back(numbers->first[k]);
     }
     plan.parameters.push_back(std::move(column));
@@ -561,15 +636,15 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
   }
 
   // Every case must be a valid case, and all must record alike: checked before any run.
-  std::vector<io::Channel> channels;
+  std::vector<RecordedSignal> channels;
   std::vector<std::string> bearings;
   double duration = 0.0;
   for (std::size_t i = 0; i < plan.case_count; ++i) {
-    plan.case_texts.push_back(plan.case_text(i));
+    plan.case_texts.push_back(build_case_text(plan, base_table, axis_values, key_lines, i));
     const std::string& case_text = plan.case_texts.back();
-    io::Case c;
+    Case c;
     try {
-      c = io::read_case_text(case_text, plan.base_path);
+      c = read_case_text(case_text, plan.base_path);
     } catch (const InputError& error) {
       throw InputError(
           {path, 0}, error.key(), error.value(),
@@ -580,7 +655,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
     const auto samples =
         static_cast<std::size_t>(std::floor(c.simulation.duration / interval + 1e-9) + 1);
     if (i == 0) {
-      channels = run::make_recorder(c.system).channels;
+      channels = recorded_channels(c);
       for (const auto& b : c.system.bearings) bearings.push_back(b.name);
       plan.record_sample_rate = c.simulation.sample_rate;
       plan.record_samples = samples;
@@ -604,9 +679,9 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
     }
     return std::string();
   };
-  auto check_signal = [&](io::TableReader& r, std::string_view key, const std::string& name) {
+  auto check_signal = [&](TableReader& r, std::string_view key, const std::string& name) {
     if (channel_names.count(name) > 0) return;
-    const std::string near = io::closest_match(name, channel_names);
+    const std::string near = closest_match(name, channel_names);
     std::string valid = "a recorded channel of `raceway run` (docs/results.md)";
     if (!near.empty()) valid = "did you mean \"" + near + "\"? " + valid;
     r.fail(key, "the case records no such signal", valid);
@@ -616,7 +691,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
 
   // Outputs.
   std::set<std::string> output_names;
-  for (io::TableReader& r : sweep.table_list("output")) {
+  for (TableReader& r : sweep.table_list("output")) {
     OutputSpec out;
     const std::string type = r.choice(
         "type", {"rms", "peak_to_peak", "max", "amplitude", "max_element_load", "max_pressure"});
@@ -641,8 +716,9 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
           out.frequency = units::parse_quantity(out.frequency_text, units::Dimension::frequency);
         } catch (const std::invalid_argument&) {
           r.fail("frequency", "neither a fault family nor a frequency",
-                 "\"<k>*<family>\" with family f_shaft, ftf, bpfo, bpfi, bsf, 2bsf or bpf (= "
-                 "bpfo), e.g. \"2*bpfo\", or a frequency such as \"280 Hz\"");
+                 "\"<k>*<family>\" with family outer (BPFO), inner (BPFI), element (2*BSF), "
+                 "cage (FTF), shaft, or bsf (ball spin), e.g. \"2*outer\"; or a frequency such "
+                 "as \"280 Hz\"");
         }
         if (!(out.frequency > 0.0) || out.frequency >= 0.5 * plan.record_sample_rate) {
           r.fail("frequency", "outside the spectrum",
@@ -760,4 +836,4 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path) {
   return plan;
 }
 
-}  // namespace raceway::sweep
+}  // namespace raceway::config

@@ -1,17 +1,17 @@
 // Defects in case files: every kind read into the surface layer's DefectSet in SI, the resolved
 // configuration reading back to the same defects (random waviness included), and bad input
 // rejected with the file, key and what is valid.
-#include "raceway/io/defect_config.hpp"
+#include "raceway/config/defect_config.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
+#include "raceway/config/case_config.hpp"
 #include "raceway/core/error.hpp"
-#include "raceway/io/case_config.hpp"
 
-namespace raceway::io {
+namespace raceway::config {
 namespace {
 
 std::string case_with(const std::string& defects, const std::string& bearing_type = "ball") {
@@ -151,6 +151,11 @@ TEST(DefectConfig, RejectsBadInputNamingKeyAndValid) {
   expect_rejected("type = \"off_sized\"\nelements = [1]\n", "diameter_deviation", "exactly one");
   expect_rejected("type = \"misalignment\"\nring = \"inner\"\nangle = \"10 deg\"\n", "angle",
                   "0.1 rad");
+  expect_rejected("type = \"misalignment\"\nring = \"inner\"\ntheta_y = \"0.2 rad\"\n", "theta_y",
+                  "0.1 rad");
+  expect_rejected(
+      "type = \"misalignment\"\nring = \"inner\"\nangle = \"1 mrad\"\ntheta_x = \"1 mrad\"\n",
+      "angle", "not both");
   expect_rejected(
       "type = \"pit\"\nsurface = \"outer_race\"\nshape = \"step\"\nwidth = \"1 mm\"\n"
       "depth = \"1 um\"\ndepht = 3\n",
@@ -158,4 +163,4 @@ TEST(DefectConfig, RejectsBadInputNamingKeyAndValid) {
 }
 
 }  // namespace
-}  // namespace raceway::io
+}  // namespace raceway::config

@@ -2,34 +2,40 @@
 // vary and how, the scalar outputs to keep per case, and optionally full signals.
 //
 // read_sweep() reads and validates everything before any simulation (DESIGN.md §3): the sweep
-// file with io::TableReader (file, line, key, value and what is valid in every error), the axes
-// expanded into one parameter table, every case text built and read with io::read_case_text, the
+// file with TableReader (file, line, key, value and what is valid in every error), the axes
+// expanded into one parameter table, every case text built and read with read_case_text, the
 // output signals and bearings checked against the recorded channels of the first case. A case
 // is the base case TOML with the axis values written over the named nodes; its text is exactly
 // what case_text(i) returns, so any case can be rerun alone with `raceway run`.
+//
+// The plan holds no TOML types (values are kept as TOML text): the sweep layer that runs it never
+// needs toml++.
 #pragma once
-
-#include <toml++/toml.h>
 
 #include <cstddef>
 #include <cstdint>
-#include <memory>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
-namespace raceway::sweep {
+#include "raceway/config/case_config.hpp"
 
-/// One segment of a dotted key: a table key and, for "body[0]", the array index.
+namespace raceway::config {
+
+/// One segment of a dotted key: a table key and, for "body[0]", the array index, or for
+/// "connector[front]", the name of the entry (the one whose `name` key is "front").
 struct KeySegment {
   std::string key;
   long long index = -1;  ///< -1 = no index
+  std::string name;      ///< "" = no name
 };
 
 /// One varied key, expanded: the values of this axis (before combination).
 struct Axis {
-  std::string key;                  ///< "body[0].speed.speed"
+  std::string key;                  ///< "body[0].speed.speed", "connector[front].preload"
   std::vector<KeySegment> path;     ///< key parsed
-  toml::array values;               ///< the TOML values written over the node
+  std::vector<std::string> values;  ///< TOML text of each value written over the node
   std::string label;                ///< name of the label column, "" = none
   std::vector<std::string> labels;  ///< one per value when label is set
   int group = 0;                    ///< axes of one group vary together (zip, LHS)
@@ -54,7 +60,10 @@ enum class OutputType { rms, peak_to_peak, max, amplitude, max_element_load, max
 /// Spelling in the sweep file: "rms", "peak_to_peak", ...
 const char* output_type_name(OutputType type);
 
-enum class Family { none, f_shaft, ftf, bpfo, bpfi, bsf, element_defect };
+/// The line an amplitude output follows, in the project's fault-family vocabulary (docs/sweep.md):
+/// outer = BPFO, inner = BPFI, element = 2·BSF (a pit on an element strikes both races), cage =
+/// FTF, shaft = the shaft rate; ball_spin = BSF, a frequency of the element but not a family.
+enum class Family { none, shaft, cage, outer, inner, element, ball_spin };
 
 struct OutputSpec {
   std::string name;  ///< dataset name under /outputs
@@ -65,7 +74,7 @@ struct OutputSpec {
   Family family = Family::none;  ///< frequency = multiple × family line...
   double multiple = 1.0;
   double frequency = 0.0;      ///< ... or this fixed frequency [Hz] (family none)
-  std::string frequency_text;  ///< as written ("2*bpfo", "280 Hz")
+  std::string frequency_text;  ///< as written ("2*outer", "280 Hz")
   bool envelope = false;       ///< spectrum = "envelope" (automatic band) else amplitude
   std::string bearing;         ///< bearing connector (families, element load, pressure)
   std::string unit;            ///< of the output value
@@ -102,23 +111,28 @@ struct SweepPlan {
     double band_limit = 0.0;  ///< sensor cut-off [Hz]; 0 = none
     std::uint64_t seed = 0;   ///< with the case index and signal, seeds each record's noise
   } noise;
-  std::shared_ptr<const toml::table> base;  ///< parsed base case
   std::vector<std::string> case_texts;  ///< case_text(i) of every case, built once by read_sweep
 
   /// The case TOML of case i (0 ≤ i < case_count): base with the axis values applied.
-  std::string case_text(std::size_t index) const;
+  const std::string& case_text(std::size_t index) const { return case_texts.at(index); }
   /// "case 3 (body[0].speed.speed = \"2000 rpm\", fault = \"inner\")": for messages.
   std::string case_description(std::size_t index) const;
 };
 
-/// Read, expand and validate a sweep file. Throws raceway::InputError naming the file, line, key,
+/// The channels a case records (name and unit, in recorder order). The run layer knows them
+/// (run::make_recorder); config sits below it, so the caller passes this in (sweep::read_sweep).
+using RecordedChannels = std::function<std::vector<RecordedSignal>(const Case&)>;
+
+/// Read, expand and validate a sweep file; output and [sweep.record] signals are checked against
+/// `recorded_channels` of the first case. Throws raceway::InputError naming the file, line, key,
 /// value and what is valid; a case whose text is not a valid case names its index and values.
-SweepPlan read_sweep(const std::string& path);
+SweepPlan read_sweep(const std::string& path, const RecordedChannels& recorded_channels);
 
 /// Same from text in memory; `path` names it and relative base paths resolve against it.
-SweepPlan read_sweep_text(const std::string& text, const std::string& path);
+SweepPlan read_sweep_text(const std::string& text, const std::string& path,
+                          const RecordedChannels& recorded_channels);
 
 /// 64-bit FNV-1a of a byte string.
 std::uint64_t fnv1a(std::string_view bytes, std::uint64_t seed = 0xcbf29ce484222325ull);
 
-}  // namespace raceway::sweep
+}  // namespace raceway::config

@@ -1,5 +1,6 @@
 // Prescribed motions of a case file: a body's [body.speed] table and the [excitation] table
-// (base/shaker motion). Schema, units and defaults: docs/excitation.md.
+// (base/shaker motion). Schema, units and defaults: docs/excitation.md. Config-internal (reads
+// through TableReader, which exposes toml++).
 //
 // [body.speed]  type = "constant" | "ramp" | "table"
 //   constant: speed
@@ -20,19 +21,21 @@
 // the chosen type are errors.
 #pragma once
 
-#include "raceway/io/table_reader.hpp"
+#include "raceway/config/case_config.hpp"
+#include "raceway/config/table_reader.hpp"
 #include "raceway/model/base_excitation.hpp"
 #include "raceway/model/speed_profile.hpp"
 
-namespace raceway::io {
+namespace raceway::config {
 
-/// Read a [body.speed] table (calls table.finish()).
-model::SpeedProfile read_speed_profile(TableReader& table);
+/// Read a [body.speed] table (calls table.finish()); `input` (if given) receives it as read.
+model::SpeedProfile read_speed_profile(TableReader& table, SpeedInput* input = nullptr);
 
-/// A base excitation and the axis it acts along.
+/// A base excitation, the axis it acts along, and the table as read.
 struct ExcitationSpec {
   model::BaseExcitation excitation;
   int axis;  ///< 0 = x, 1 = y, 2 = z
+  ExcitationInput input;
 };
 
 /// Read an [excitation] table (calls table.finish()). `duration` [s] and `sample_rate` [Hz] of
@@ -40,4 +43,4 @@ struct ExcitationSpec {
 /// the run.
 ExcitationSpec read_excitation(TableReader& table, double duration, double sample_rate);
 
-}  // namespace raceway::io
+}  // namespace raceway::config

@@ -1,17 +1,16 @@
 // Sweep files: expansion of axes (grid order, zip, linspace/logspace with units, random and
 // Latin-hypercube draws), overrides written into the case text, and input errors that name the
 // file and key before any case runs.
-#include "raceway/sweep/sweep_spec.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <set>
 
+#include "raceway/config/case_config.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/core/units.hpp"
-#include "raceway/io/case_config.hpp"
+#include "raceway/sweep/sweep_plan.hpp"
 #include "support/scratch_directory.hpp"
 
 namespace raceway::test {
@@ -20,7 +19,7 @@ namespace {
 const std::string kBase = std::string(RACEWAY_SOURCE_DIR) + "/examples/thesis_2dof.toml";
 
 // A sweep file on the thesis 2-DOF case with `body` after the [sweep] header lines.
-sweep::SweepPlan plan_of(const std::string& body, const std::string& extra_sweep_keys = "") {
+config::SweepPlan plan_of(const std::string& body, const std::string& extra_sweep_keys = "") {
   const std::string text = "[sweep]\nbase = \"" + kBase + "\"\n" + extra_sweep_keys + body +
                            "\n[[sweep.output]]\ntype = \"rms\"\nsignal = \"shaft.x\"\n";
   return sweep::read_sweep_text(text, "test_sweep.toml");
@@ -35,7 +34,7 @@ std::string error_of(const std::string& body, const std::string& extra = "") {
   return "no error";
 }
 
-TEST(SweepSpec, GridVariesTheLastAxisFastest) {
+TEST(SweepFile, GridVariesTheLastAxisFastest) {
   const auto plan = plan_of(R"(
 [[sweep.axis]]
 key = "connector[0].preload"
@@ -61,7 +60,7 @@ values = ["1000 rpm", "2000 rpm", "3000 rpm"]
   EXPECT_EQ(plan.labels[0].values[4], "high");
 }
 
-TEST(SweepSpec, ZipPairsAxesAndRejectsUnequalLengths) {
+TEST(SweepFile, ZipPairsAxesAndRejectsUnequalLengths) {
   const auto plan = plan_of(R"(
 [[sweep.axis]]
 key = "connector[0].preload"
@@ -91,7 +90,7 @@ values = ["1000 rpm", "2000 rpm", "3000 rpm"]
   EXPECT_NE(e.find("same number of values"), std::string::npos) << e;
 }
 
-TEST(SweepSpec, LinspaceAndLogspaceKeepTheUnitAndHitTheEndsExactly) {
+TEST(SweepFile, LinspaceAndLogspaceKeepTheUnitAndHitTheEndsExactly) {
   const auto plan = plan_of(R"(
 [[sweep.axis]]
 key = "body[0].speed.speed"
@@ -111,12 +110,12 @@ logspace = [1, 100, 3]
   EXPECT_NEAR(preload.numbers[1], 10.0, 1e-14);  // 1·100^(1/2)
   EXPECT_EQ(preload.numbers[2], 100.0);
   // The value written into the case is the quantity text: the case reads 4000 rpm exactly.
-  const io::Case c = io::read_case_text(plan.case_text(9), plan.base_path);
+  const config::Case c = config::read_case_text(plan.case_text(9), plan.base_path);
   EXPECT_EQ(c.system.speed_profiles[0].at(0.0).speed,
             units::parse_quantity("4000 rpm", units::Dimension::angular_speed));
 }
 
-TEST(SweepSpec, LatinHypercubePutsOneSamplePerStratumAndIsReproducible) {
+TEST(SweepFile, LatinHypercubePutsOneSamplePerStratumAndIsReproducible) {
   const std::string axes = R"(
 [[sweep.axis]]
 key = "connector[0].preload"
@@ -157,7 +156,7 @@ values = ["300 N*s/m", "400 N*s/m"]
   EXPECT_LT(same_stratum, 10);
 }
 
-TEST(SweepSpec, RandomAxisIsUniformInItsRangeAndSeeded) {
+TEST(SweepFile, RandomAxisIsUniformInItsRangeAndSeeded) {
   const std::string axes = R"(
 [[sweep.axis]]
 key = "connector[0].preload"
@@ -176,7 +175,7 @@ random = ["5 N", "25 N", 200]
   EXPECT_EQ(plan_of(axes, "seed = 3\n").parameters[0].numbers, plan.parameters[0].numbers);
 }
 
-TEST(SweepSpec, ValuesMayReplaceAWholeNode) {
+TEST(SweepFile, ValuesMayReplaceAWholeNode) {
   const auto plan = plan_of(R"(
 [[sweep.axis]]
 key = "load"
@@ -188,14 +187,101 @@ label = "loads"
   ASSERT_EQ(plan.case_count, 2u);
   EXPECT_FALSE(plan.parameters[0].numeric);
   EXPECT_NE(plan.parameters[0].texts[1].find("20 N"), std::string::npos);
-  const io::Case one = io::read_case_text(plan.case_text(0), plan.base_path);
-  const io::Case two = io::read_case_text(plan.case_text(1), plan.base_path);
+  const config::Case one = config::read_case_text(plan.case_text(0), plan.base_path);
+  const config::Case two = config::read_case_text(plan.case_text(1), plan.base_path);
   EXPECT_EQ(one.system.loads.size() + 1, two.system.loads.size());
   EXPECT_NE(plan.case_text(1).find("20 N"), std::string::npos);
   EXPECT_EQ(plan.case_text(0).find("20 N"), std::string::npos);
 }
 
-TEST(SweepSpec, BadSweepFilesNameTheFileAndKey) {
+// The case text without its first line (the "# case i (key = value) of sweep ..." comment).
+std::string case_body(const config::SweepPlan& plan, std::size_t i) {
+  const std::string& text = plan.case_text(i);
+  return text.substr(text.find('\n') + 1);
+}
+
+TEST(SweepFile, NamedEntriesAreTheEntriesOfThatName) {
+  // thesis_2dof: [[body]] shaft, [[connector]] front (index 0) and rear (index 1).
+  const std::string by_name = R"(
+[[sweep.axis]]
+key = "connector[rear].preload"
+values = ["12 N", "14 N"]
+[[sweep.axis]]
+key = "body[shaft].speed.speed"
+values = ["1000 rpm", "2000 rpm"]
+)";
+  std::string by_index = by_name;
+  by_index.replace(by_index.find("[rear]"), 6, "[1]");
+  by_index.replace(by_index.find("[shaft]"), 7, "[0]");
+  const auto named = plan_of(by_name);
+  const auto indexed = plan_of(by_index);
+  ASSERT_EQ(named.case_count, 4u);
+  EXPECT_EQ(named.parameters[0].key, "connector[rear].preload");
+  for (std::size_t i = 0; i < named.case_count; ++i) {
+    EXPECT_EQ(case_body(named, i), case_body(indexed, i)) << i;
+  }
+  // The rear bearing took the preload, the front one kept the base case's.
+  const config::Case base = config::read_case(kBase);
+  const config::Case c = config::read_case_text(named.case_text(3), named.base_path);
+  EXPECT_EQ(c.system.bearings[0].axial_offset, base.system.bearings[0].axial_offset);
+  EXPECT_NE(c.system.bearings[1].axial_offset, base.system.bearings[1].axial_offset);
+  EXPECT_EQ(c.system.speed_profiles[0].at(0.0).speed,
+            units::parse_quantity("2000 rpm", units::Dimension::angular_speed));
+}
+
+TEST(SweepFile, AnUnknownNameIsNamedWithTheValidOnes) {
+  const std::string e = error_of(R"(
+[[sweep.axis]]
+key = "connector[middle].preload"
+values = ["12 N"]
+)");
+  EXPECT_NE(e.find("test_sweep.toml:"), std::string::npos) << e;  // with the line of the key
+  EXPECT_NE(e.find("connector[middle].preload"), std::string::npos) << e;
+  EXPECT_NE(e.find("no connector named \"middle\""), std::string::npos) << e;
+  EXPECT_NE(e.find("\"front\", \"rear\""), std::string::npos) << e;
+  // A near miss is suggested.
+  const std::string near = error_of(R"(
+[[sweep.axis]]
+key = "body[shaf].mass"
+values = ["6 kg"]
+)");
+  EXPECT_NE(near.find("did you mean \"shaft\""), std::string::npos) << near;
+  // A bracket must hold an index or a name.
+  const std::string bad = error_of(R"(
+[[sweep.axis]]
+key = "connector[fr ont].preload"
+values = ["12 N"]
+)");
+  EXPECT_NE(bad.find("not a dotted key path"), std::string::npos) << bad;
+}
+
+TEST(SweepFile, FaultFamiliesTakeTheirNamesAndTheOldFrequencyNames) {
+  using config::Family;
+  const std::vector<std::pair<std::string, Family>> spellings = {
+      {"2*outer", Family::outer}, {"2*bpfo", Family::outer},    {"bpf", Family::outer},
+      {"inner", Family::inner},   {"bpfi", Family::inner},      {"element", Family::element},
+      {"2bsf", Family::element},  {"0.5 * cage", Family::cage}, {"ftf", Family::cage},
+      {"shaft", Family::shaft},   {"f_shaft", Family::shaft},   {"bsf", Family::ball_spin},
+      {"280 Hz", Family::none}};
+  std::string outputs =
+      "\n[[sweep.axis]]\nkey = \"body[0].speed.speed\"\nvalues = [\"1000 rpm\"]\n";
+  for (const auto& [text, family] : spellings) {
+    outputs += "[[sweep.output]]\ntype = \"amplitude\"\nsignal = \"shaft.x\"\nfrequency = \"" +
+               text + "\"\n" + (family != Family::none ? "bearing = \"front\"\n" : "");
+  }
+  const auto plan = plan_of(outputs);
+  ASSERT_EQ(plan.outputs.size(), spellings.size() + 1);  // + the rms output of plan_of
+  for (std::size_t k = 0; k < spellings.size(); ++k) {
+    const config::OutputSpec& out = plan.outputs[k];
+    EXPECT_EQ(out.frequency_text, spellings[k].first);
+    EXPECT_EQ(out.family, spellings[k].second) << spellings[k].first;
+  }
+  EXPECT_EQ(plan.outputs[0].multiple, 2.0);
+  EXPECT_EQ(plan.outputs[7].multiple, 0.5);
+  EXPECT_EQ(plan.outputs[12].frequency, 280.0);
+}
+
+TEST(SweepFile, BadSweepFilesNameTheFileAndKey) {
   const std::string speed_axis =
       "\n[[sweep.axis]]\nkey = \"body[0].speed.speed\"\nvalues = [\"1000 rpm\"]\n";
   struct Case {
