@@ -18,6 +18,7 @@
 #include "raceway/core/error.hpp"
 #include "raceway/io/case_config.hpp"
 #include "raceway/io/results_file.hpp"
+#include "raceway/run/accuracy.hpp"
 #include "raceway/run/run_case.hpp"
 #include "report_builder.hpp"
 
@@ -56,6 +57,7 @@ void add_run_command(CLI::App& app) {
     bool csv = false;
     bool quiet = false;
     bool json = false;
+    bool check_accuracy = false;
     std::string report;
   };
   static Options o;
@@ -67,6 +69,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--csv", o.csv, "Write CSV instead of HDF5");
   cmd->add_flag("--quiet", o.quiet, "No progress on stderr");
   cmd->add_flag("--json", o.json, "Summary as JSON on stdout");
+  cmd->add_flag("--check-accuracy", o.check_accuracy,
+                "Rerun at 100x tighter tolerances and print the error of every displacement "
+                "signal (largest difference over the second half / its peak-to-peak)");
   cmd->add_option("--report", o.report,
                   "Then write `raceway report` figures and index.html to this directory");
   cmd->callback([] {
@@ -98,6 +103,7 @@ void add_run_command(CLI::App& app) {
     const std::vector<io::Channel>& channels = run.channels();
 
     std::vector<Summary> summary(channels.size());
+    run::SecondHalf second_half(run::displacement_channels(channels), c.simulation.duration);
     const auto wall_start = std::chrono::steady_clock::now();
     auto last_report = wall_start;
     const bool tty = isatty(fileno(stderr)) != 0;
@@ -105,6 +111,7 @@ void add_run_command(CLI::App& app) {
     auto observe = [&](double t, std::span<const double> row) {
       writer.append(t, row);
       for (size_t i = 0; i < summary.size(); ++i) summary[i].add(row[i]);
+      second_half.add(t, row);
       const auto now = std::chrono::steady_clock::now();
       if (!o.quiet && now - last_report > std::chrono::seconds(1)) {
         last_report = now;
@@ -123,7 +130,38 @@ void add_run_command(CLI::App& app) {
     writer.set_attribute("rhs_evaluations", double(outcome.statistics.rhs_evaluations));
     writer.set_attribute("error_test_failures", double(outcome.statistics.error_test_failures));
     writer.set_attribute("wall_time", wall);
+    const std::vector<std::string> warnings =
+        run::dynamic_range_warnings(channels, second_half, c.simulation.solver);
+    std::string warning_text;
+    for (const auto& w : warnings) warning_text += (warning_text.empty() ? "" : "\n") + w;
+    writer.set_attribute("accuracy_warnings", warning_text);
     writer.finish(outcome.complete, outcome.complete ? "complete" : outcome.message);
+    for (const auto& w : warnings) fmt::print(stderr, "warning: {}\n", w);
+
+    // --check-accuracy: the same case at 100x tighter tolerances, in memory.
+    std::vector<run::SignalError> accuracy;
+    bool pointwise = true;
+    if (o.check_accuracy && outcome.complete) {
+      io::Case tight = c;
+      tight.simulation.solver =
+          run::tightened(c.simulation.solver, 1.0 / c.simulation.sample_rate, 100.0);
+      run::CaseRun reference(tight);
+      run::SecondHalf reference_half(run::displacement_channels(reference.channels()),
+                                     c.simulation.duration);
+      const auto reference_outcome =
+          reference.integrate([&](double t, std::span<const double> row) {
+            reference_half.add(t, row);
+            return true;
+          });
+      if (!reference_outcome.complete) {
+        throw ComputeError("--check-accuracy: the tighter run stopped: " +
+                           reference_outcome.message);
+      }
+      pointwise = run::converges_pointwise(c.system);
+      accuracy = pointwise ? run::compare(channels, second_half, reference_half)
+                           : run::compare_statistics(channels, second_half, reference_half,
+                                                     c.simulation.sample_rate);
+    }
     // A diverged run is reported too (what it recorded is what shows why it diverged).
     std::optional<ReportResult> report;
     if (!o.report.empty() && writer.rows() >= 2) report = write_report(output, o.report, {});
@@ -134,6 +172,19 @@ void add_run_command(CLI::App& app) {
                                    {"mean", summary[i].mean()},
                                    {"rms", summary[i].rms_about_mean()},
                                    {"peak_to_peak", summary[i].max - summary[i].min}};
+    }
+    nlohmann::json accuracy_json = nullptr;
+    if (o.check_accuracy) {
+      accuracy_json = nlohmann::json::array();
+      // metric: "pointwise" or "statistics" (see run/accuracy.hpp)
+      for (const auto& e : accuracy) {
+        accuracy_json.push_back({{"signal", e.signal},
+                                 {"unit", e.unit},
+                                 {"peak_to_peak", e.peak_to_peak},
+                                 {"max_difference", e.max_difference},
+                                 {"relative_error", e.relative},
+                                 {"metric", pointwise ? "pointwise" : "statistics"}});
+      }
     }
     if (o.json) {
       nlohmann::json report_json = nullptr;
@@ -147,6 +198,8 @@ void add_run_command(CLI::App& app) {
                   {"wall_time", wall},
                   {"steps", outcome.statistics.steps},
                   {"rhs_evaluations", outcome.statistics.rhs_evaluations},
+                  {"warnings", warnings},
+                  {"accuracy", accuracy_json},
                   {"signals", signals}});
     } else {
       fmt::print("{}: {} samples, {:.4g} s simulated in {:.2f} s wall ({} steps, {} rhs) -> {}\n",
@@ -158,6 +211,18 @@ void add_run_command(CLI::App& app) {
         fmt::print("{:<40} {:>8} {:>14.6g} {:>14.6g} {:>14.6g}\n", channels[i].name,
                    channels[i].unit, summary[i].mean(), summary[i].rms_about_mean(),
                    summary[i].max - summary[i].min);
+      }
+      if (o.check_accuracy && !accuracy.empty()) {
+        fmt::print("\naccuracy against a run at 100x tighter tolerances (second half, {}):\n",
+                   pointwise ? "largest difference / peak-to-peak"
+                             : "RMS and the 3 strongest lines: the trajectory does not converge "
+                               "pointwise");
+        fmt::print("{:<40} {:>8} {:>14} {:>14} {:>10}\n", "signal", "unit", "peak-to-peak",
+                   pointwise ? "max |diff|" : "|RMS diff|", "error");
+        for (const auto& e : accuracy) {
+          fmt::print("{:<40} {:>8} {:>14.6g} {:>14.6g} {:>9.3g}%\n", e.signal, e.unit,
+                     e.peak_to_peak, e.max_difference, 100.0 * e.relative);
+        }
       }
       if (report) {
         fmt::print("report: {} figures -> {}/index.html\n", report->figures.size(),

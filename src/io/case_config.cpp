@@ -20,6 +20,11 @@
 namespace raceway::io {
 namespace {
 
+// Floor under the vibration-scaled tolerance [m]: far below any vibration worth simulating
+// (the thesis' preloaded shaft at 30 N vibrates with 4e-14 m), far above round-off of a
+// micrometre static deflection (1e-22 m).
+constexpr double kVibrationFloor = 1e-18;
+
 using units::Dimension;
 
 int dof_index(const std::string& name) {
@@ -168,10 +173,47 @@ void read_simulation(TableReader& root, SimulationSettings& s, const CaseOverrid
   if (!(s.solver.relative_tolerance > 1e-14 && s.solver.relative_tolerance < 1.0)) {
     t.fail("relative_tolerance", "out of range", "a number in (1e-14, 1), e.g. 1e-6");
   }
+  // Error control (docs/case_file.md "Accuracy"): relative to the vibration by default, where
+  // absolute_tolerance is only the floor under it.
+  const auto control =
+      t.optional_choice("error_control", {"vibration", "absolute"}).value_or("vibration");
+  s.solver.error_control =
+      control == "absolute" ? solver::ErrorControl::absolute : solver::ErrorControl::vibration;
+  const double default_absolute =
+      s.solver.error_control == solver::ErrorControl::vibration ? kVibrationFloor : 1e-10;
   s.solver.absolute_tolerance =
-      t.quantity_or("absolute_tolerance", Dimension::length, s.solver.absolute_tolerance);
+      t.quantity_or("absolute_tolerance", Dimension::length, default_absolute);
   if (!(s.solver.absolute_tolerance > 0.0)) {
     t.fail("absolute_tolerance", "must be positive", "a length > 0, e.g. \"0.1 nm\"");
+  }
+  // Chosen by measurement (bench/end_to_end.py --all-examples, bench/README.md): every shipped
+  // example within 0.5 % of a tight reference. BDF's error estimate is more conservative than
+  // the explicit pair's, so the implicit methods meet the same accuracy at 1e-5.
+  const bool implicit = s.solver.method == solver::Method::cvode_bdf ||
+                        s.solver.method == solver::Method::arkode_implicit;
+  s.solver.vibration_tolerance =
+      t.quantity_or("vibration_tolerance", Dimension::dimensionless, implicit ? 1e-5 : 1e-6);
+  if (!(s.solver.vibration_tolerance > 1e-12 && s.solver.vibration_tolerance < 1.0)) {
+    t.fail("vibration_tolerance", "out of range", "a number in (1e-12, 1), e.g. 1e-6");
+  }
+  if (t.has("vibration_tolerance") && s.solver.error_control != solver::ErrorControl::vibration) {
+    t.fail("vibration_tolerance", "applies to error_control = \"vibration\" only",
+           "leave it out, or set error_control = \"vibration\"");
+  }
+  // Dormand–Prince 5(4) by measurement: half the right-hand sides of ARKODE's 4th-order default
+  // at equal accuracy on the thesis case, and fewer than Verner 6(5) and Fehlberg 8(7)
+  // (bench/README.md).
+  const auto butcher = t.optional_choice("explicit_table", {"default", "dormand_prince_7_4_5",
+                                                            "verner_8_5_6", "fehlberg_13_7_8"})
+                           .value_or("dormand_prince_7_4_5");
+  s.solver.explicit_table = butcher == "dormand_prince_7_4_5"
+                                ? solver::ExplicitTable::dormand_prince_5
+                            : butcher == "verner_8_5_6"    ? solver::ExplicitTable::verner_6
+                            : butcher == "fehlberg_13_7_8" ? solver::ExplicitTable::fehlberg_8
+                                                           : solver::ExplicitTable::arkode_default;
+  if (t.has("explicit_table") && s.solver.method != solver::Method::arkode_explicit) {
+    t.fail("explicit_table", "a Butcher table applies to integrator = \"arkode\" only",
+           "leave it out, or set integrator = \"arkode\"");
   }
   s.solver.fixed_step = t.quantity_or("step", Dimension::time, 0.0);
   if (s.solver.fixed_step < 0.0) t.fail("step", "must be positive", "a time > 0 (rk4 only)");
@@ -601,6 +643,7 @@ std::string resolved_config(const Case& c) {
                   {"integrator", solver::method_name(c.simulation.solver.method)},
                   {"relative_tolerance", c.simulation.solver.relative_tolerance},
                   {"absolute_tolerance", c.simulation.solver.absolute_tolerance},
+                  {"error_control", solver::error_control_name(c.simulation.solver.error_control)},
                   {"initial_state",
                    c.simulation.initial_state == InitialState::rest ? "rest" : "equilibrium"}});
   root.insert("gravity", numbers({s.gravity[0], s.gravity[1], s.gravity[2]}));

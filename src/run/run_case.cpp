@@ -295,13 +295,16 @@ io::RunMetadata run_metadata(const io::Case& c, const std::string& path,
   metadata.program_version = "raceway 0.1.0";
   metadata.config_path = path;
   metadata.config_text = c.config_text;
-  metadata.text_attributes = {{"integrator", solver::method_name(c.simulation.solver.method)},
-                              {"excitation", c.system.excitation.description()},
-                              {"resolved_config", io::resolved_config(c)}};
+  metadata.text_attributes = {
+      {"integrator", solver::method_name(c.simulation.solver.method)},
+      {"error_control", solver::error_control_name(c.simulation.solver.error_control)},
+      {"excitation", c.system.excitation.description()},
+      {"resolved_config", io::resolved_config(c)}};
   metadata.numeric_attributes = {{"sample_rate", c.simulation.sample_rate},
                                  {"duration", c.simulation.duration},
                                  {"relative_tolerance", c.simulation.solver.relative_tolerance},
                                  {"absolute_tolerance", c.simulation.solver.absolute_tolerance},
+                                 {"vibration_tolerance", c.simulation.solver.vibration_tolerance},
                                  {"equilibrium_iterations", double(equilibrium_iterations)}};
   return metadata;
 }

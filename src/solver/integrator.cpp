@@ -9,17 +9,102 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
 namespace raceway::solver {
 namespace {
 
-struct Problem {
-  const model::System* system;
-  model::SystemData* data;
-  std::string last_error;  // the latest message of SUNDIALS' error handler
+// Running peak-to-peak of every state over a trailing window of output samples: the current
+// block and the last kHistory complete ones (fixed storage, no allocation after construction).
+class RunningAmplitude {
+ public:
+  static constexpr int kHistory = 3;
+
+  RunningAmplitude(std::size_t size, int block) : block_(std::max(block, 1)) {
+    low_.assign(size, 0.0);
+    high_.assign(size, 0.0);
+    history_.assign(size * kHistory, 0.0);
+    amplitude_.assign(size, 0.0);
+  }
+
+  void add(const double* y) {
+    const std::size_t size = low_.size();
+    for (std::size_t i = 0; i < size; ++i) {
+      low_[i] = count_ == 0 ? y[i] : std::min(low_[i], y[i]);
+      high_[i] = count_ == 0 ? y[i] : std::max(high_[i], y[i]);
+    }
+    ++count_;
+    for (std::size_t i = 0; i < size; ++i) {
+      double a = high_[i] - low_[i];
+      for (int h = 0; h < kHistory; ++h) a = std::max(a, history_[h * size + i]);
+      amplitude_[i] = a;
+    }
+    if (count_ == block_) {  // close the block: shift the history
+      for (int h = kHistory - 1; h > 0; --h) {
+        std::copy_n(history_.begin() + (h - 1) * size, size, history_.begin() + h * size);
+      }
+      for (std::size_t i = 0; i < size; ++i) history_[i] = high_[i] - low_[i];
+      count_ = 0;
+    }
+  }
+
+  const std::vector<double>& amplitude() const { return amplitude_; }
+
+ private:
+  int block_;
+  int count_ = 0;
+  std::vector<double> low_, high_, history_, amplitude_;
 };
+
+struct Problem {
+  const model::System* system = nullptr;
+  model::SystemData* data = nullptr;
+  std::string last_error;  // the latest message of SUNDIALS' error handler
+  // Vibration error control (Options::error_control): weights from these.
+  double relative_tolerance = 0.0;
+  double vibration_tolerance = 0.0;
+  std::vector<double> reference;  // r
+  std::vector<double> floor;      // atol_i
+  std::vector<double> scale;      // ε A_i, updated at every output
+};
+
+// ARKODE/CVODE error-weight function: w_i = 1 / (rtol |y_i − r_i| + ε A_i + atol_i).
+int vibration_weights(N_Vector y, N_Vector weight, void* user_data) {
+  const auto* problem = static_cast<const Problem*>(user_data);
+  const double* state = N_VGetArrayPointer(y);
+  double* w = N_VGetArrayPointer(weight);
+  const std::size_t size = problem->reference.size();
+  for (std::size_t i = 0; i < size; ++i) {
+    w[i] = 1.0 / (problem->relative_tolerance * std::abs(state[i] - problem->reference[i]) +
+                  problem->scale[i] + problem->floor[i]);
+  }
+  return 0;
+}
+
+// ε A_i per state: each displacement signal is held to a fraction of its own vibration (a
+// coarser floor from the other states would leave small lateral motions inaccurate).
+void update_scale(Problem& problem, const std::vector<double>& amplitude) {
+  for (std::size_t i = 0; i < amplitude.size(); ++i) {
+    problem.scale[i] = problem.vibration_tolerance * amplitude[i];
+  }
+}
+
+// The states whose vibration sets the error scale: on a shaker the motion that matters is the
+// body's motion relative to the base (DESIGN.md §2 base excitation), not the table's stroke.
+void vibration_states(const model::System& system, double t, const std::vector<double>& state,
+                      std::vector<double>& out) {
+  std::copy(state.begin(), state.end(), out.begin());
+  if (!system.excited) return;
+  const model::BaseMotion base = system.excitation.at(t);
+  const int n = system.dof_count;
+  for (int i = 0; i < n; ++i) {
+    if (system.dof_axis[static_cast<size_t>(i)] != system.excitation_axis) continue;
+    out[static_cast<size_t>(i)] -= base.displacement;
+    out[static_cast<size_t>(n + i)] -= base.velocity;
+  }
+}
 
 // SUNDIALS right-hand side: 0 = fine, 1 = recoverable (non-finite value, step will be cut).
 int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
@@ -116,6 +201,20 @@ Outcome integrate_rk4(const model::System& system, model::SystemData& data, std:
 
 }  // namespace
 
+const char* error_control_name(ErrorControl control) {
+  return control == ErrorControl::vibration ? "vibration" : "absolute";
+}
+
+const char* explicit_table_name(ExplicitTable table) {
+  switch (table) {
+    case ExplicitTable::arkode_default: return "default";
+    case ExplicitTable::dormand_prince_5: return "dormand_prince_7_4_5";
+    case ExplicitTable::verner_6: return "verner_8_5_6";
+    case ExplicitTable::fehlberg_8: return "fehlberg_13_7_8";
+  }
+  return "?";
+}
+
 const char* method_name(Method method) {
   switch (method) {
     case Method::arkode_explicit: return "arkode";
@@ -134,7 +233,9 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
                          observe);
   }
   Outcome outcome;
-  Problem problem{&system, &data, {}};
+  Problem problem;
+  problem.system = &system;
+  problem.data = &data;
   const auto size = static_cast<sunindextype>(y0.size());
 
   std::unique_ptr<SUNContext, ContextDeleter> context(new SUNContext);
@@ -147,11 +248,34 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
   double* y_data = N_VGetArrayPointer(y.get());
   double* tol_data = N_VGetArrayPointer(tolerance.get());
   const int n = system.dof_count;
+  const bool vibration = options.error_control == ErrorControl::vibration;
   for (sunindextype i = 0; i < size; ++i) {
     y_data[i] = y0[static_cast<size_t>(i)];
     // Displacements and connector states (strokes, in m or rad) get the displacement tolerance,
     // velocities the scaled one.
     tol_data[i] = options.absolute_tolerance * (i >= n && i < 2 * n ? options.velocity_scale : 1.0);
+  }
+  RunningAmplitude amplitude(vibration ? y0.size() : 0, options.amplitude_block);
+  std::vector<double> vibrating;  // states relative to the base, for the running amplitude
+  if (vibration) {
+    problem.relative_tolerance = options.relative_tolerance;
+    problem.vibration_tolerance = options.vibration_tolerance;
+    problem.reference = options.reference_state;
+    if (problem.reference.size() != y0.size()) {
+      problem.reference = y0;
+      std::fill(problem.reference.begin() + n, problem.reference.begin() + 2 * n, 0.0);
+    }
+    // The floor never asks for digits the state does not have: at least 1e-14 |r_i|, a few
+    // round-off units of the reference (CVODE refuses weights beyond 1/(uround |y|)).
+    problem.floor.assign(tol_data, tol_data + size);
+    for (std::size_t i = 0; i < problem.floor.size(); ++i) {
+      problem.floor[i] = std::max(problem.floor[i], 1e-14 * std::abs(problem.reference[i]));
+    }
+    problem.scale.assign(y0.size(), 0.0);
+    vibrating.resize(y0.size());
+    vibration_states(system, t0, y0, vibrating);
+    amplitude.add(vibrating.data());
+    update_scale(problem, amplitude.amplitude());
   }
 
   std::unique_ptr<_generic_SUNMatrix, MatrixDeleter> matrix;
@@ -169,19 +293,35 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
     flag = CVodeInit(memory, rhs_callback, t0, y.get());
     if (flag == 0) flag = CVodeSetUserData(memory, &problem);
     if (flag == 0) flag = CVodeSetErrHandlerFn(memory, error_handler, &problem);
-    if (flag == 0) flag = CVodeSVtolerances(memory, options.relative_tolerance, tolerance.get());
+    if (flag == 0) {
+      flag = vibration ? CVodeWFtolerances(memory, vibration_weights)
+                       : CVodeSVtolerances(memory, options.relative_tolerance, tolerance.get());
+    }
     if (flag == 0) flag = CVodeSetMaxNumSteps(memory, options.max_steps);
   } else if (implicit) {
     memory = ARKStepCreate(nullptr, rhs_callback, t0, y.get(), *context);
     flag = ARKStepSetUserData(memory, &problem);
     if (flag == 0) flag = ARKStepSetErrHandlerFn(memory, error_handler, &problem);
-    if (flag == 0) flag = ARKStepSVtolerances(memory, options.relative_tolerance, tolerance.get());
+    if (flag == 0) {
+      flag = vibration ? ARKStepWFtolerances(memory, vibration_weights)
+                       : ARKStepSVtolerances(memory, options.relative_tolerance, tolerance.get());
+    }
     if (flag == 0) flag = ARKStepSetMaxNumSteps(memory, options.max_steps);
   } else {
     memory = ERKStepCreate(rhs_callback, t0, y.get(), *context);
     flag = ERKStepSetUserData(memory, &problem);
     if (flag == 0) flag = ERKStepSetErrHandlerFn(memory, error_handler, &problem);
-    if (flag == 0) flag = ERKStepSVtolerances(memory, options.relative_tolerance, tolerance.get());
+    if (flag == 0) {
+      flag = vibration ? ERKStepWFtolerances(memory, vibration_weights)
+                       : ERKStepSVtolerances(memory, options.relative_tolerance, tolerance.get());
+    }
+    if (flag == 0 && options.explicit_table != ExplicitTable::arkode_default) {
+      const ARKODE_ERKTableID table =
+          options.explicit_table == ExplicitTable::dormand_prince_5 ? ARKODE_DORMAND_PRINCE_7_4_5
+          : options.explicit_table == ExplicitTable::verner_6       ? ARKODE_VERNER_8_5_6
+                                                                    : ARKODE_FEHLBERG_13_7_8;
+      flag = ERKStepSetTableNum(memory, table);
+    }
     if (flag == 0) flag = ERKStepSetMaxNumSteps(memory, options.max_steps);
   }
   if (memory == nullptr) {
@@ -232,6 +372,11 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
       break;
     }
     std::copy(y_data, y_data + size, state.begin());
+    if (vibration) {  // the weights of the next steps follow the motion so far
+      vibration_states(system, t_out, state, vibrating);
+      amplitude.add(vibrating.data());
+      update_scale(problem, amplitude.amplitude());
+    }
     const std::string issue = check_state(system, state.data(), options.runaway_displacement);
     if (!issue.empty()) {
       outcome.message = fmt::format("stopped at t = {:.6g} s: {}", t_out, issue);

@@ -136,5 +136,37 @@ TEST(CaseConfig, FixedStepOnlyForRk4) {
   EXPECT_NE(e.problem().find("integrator = \"rk4\" only"), std::string::npos) << e.what();
 }
 
+// Error control (docs/case_file.md "Accuracy"): vibration-scaled by default, with the
+// Dormand–Prince pair for arkode and the per-method default ε; the classic control on request.
+TEST(CaseConfig, AccuracyDefaultsAndKeys) {
+  const Case c = read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/thesis_5dof.toml");
+  EXPECT_EQ(c.simulation.solver.error_control, solver::ErrorControl::vibration);
+  EXPECT_EQ(c.simulation.solver.explicit_table, solver::ExplicitTable::dormand_prince_5);
+  EXPECT_DOUBLE_EQ(c.simulation.solver.vibration_tolerance, 1e-6);
+  EXPECT_DOUBLE_EQ(c.simulation.solver.absolute_tolerance, 1e-18);
+  const Case rail = read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/rail_axle.toml");
+  EXPECT_DOUBLE_EQ(rail.simulation.solver.vibration_tolerance, 1e-5) << "cvode";
+  std::string text = example("thesis_5dof.toml");
+  text.replace(text.find("relative_tolerance = 1e-6"), 25, "error_control = \"absolute\"");
+  const Case classic = read_case_text(text, "case.toml");
+  EXPECT_EQ(classic.simulation.solver.error_control, solver::ErrorControl::absolute);
+  EXPECT_DOUBLE_EQ(classic.simulation.solver.absolute_tolerance, 1e-10);
+}
+
+TEST(CaseConfig, VibrationToleranceOnlyWithVibrationControl) {
+  const auto e = error_of("relative_tolerance = 1e-6",
+                          "error_control = \"absolute\"\nvibration_tolerance = 1e-5");
+  EXPECT_EQ(e.key(), "simulation.vibration_tolerance");
+  EXPECT_NE(e.problem().find("error_control = \"vibration\" only"), std::string::npos) << e.what();
+}
+
+TEST(CaseConfig, ExplicitTableOnlyForArkode) {
+  const auto e = error_of("integrator = \"arkode\"",
+                          "integrator = \"cvode\"\nexplicit_table = \"verner_8_5_6\"");
+  EXPECT_EQ(e.key(), "simulation.explicit_table");
+  const auto unknown = error_of("relative_tolerance = 1e-6", "explicit_table = \"verner\"");
+  EXPECT_EQ(unknown.key(), "simulation.explicit_table");
+}
+
 }  // namespace
 }  // namespace raceway::io

@@ -22,12 +22,47 @@ enum class Method { arkode_explicit, arkode_implicit, cvode_bdf, rk4 };
 /// Config spelling: "arkode", "arkode_implicit", "cvode", "rk4".
 const char* method_name(Method method);
 
+/// How the local error of a step is weighed (docs/case_file.md, "Accuracy").
+///  - vibration (default): relative to the vibration. The weight of state i is
+///      w_i = 1 / (rtol |y_i − r_i| + ε A_i + atol_i),
+///    with r the reference state (the start: static equilibrium, at rest), A_i the running
+///    peak-to-peak of y_i over a trailing window of output samples (of y_i relative to the base
+///    motion for the DOFs along a base excitation), ε = vibration_tolerance and atol_i the
+///    absolute floor. A static deflection of micrometres then no longer sets the
+///    scale of the error on a vibration of nanometres.
+///  - absolute: SUNDIALS' classic w_i = 1 / (rtol |y_i| + atol_i).
+enum class ErrorControl { vibration, absolute };
+
+/// Config spelling: "vibration", "absolute".
+const char* error_control_name(ErrorControl control);
+
+/// ARKODE explicit Butcher tables offered for `arkode` (ERKStep).
+enum class ExplicitTable { arkode_default, dormand_prince_5, verner_6, fehlberg_8 };
+
+/// Config spelling: "default", "dormand_prince_7_4_5", "verner_8_5_6", "fehlberg_13_7_8".
+const char* explicit_table_name(ExplicitTable table);
+
+/// The defaults here are SUNDIALS' plain ones, for code that drives the integrator directly;
+/// a case file's defaults (config/case_config.cpp, docs/case_file.md "Accuracy") are the
+/// measured product defaults: vibration control, Dormand–Prince 5(4), ε = 1e-6 (1e-5 for the
+/// implicit methods), floor 1e-18 m.
 struct Options {
   Method method = Method::arkode_explicit;
+  ErrorControl error_control = ErrorControl::absolute;
+  ExplicitTable explicit_table = ExplicitTable::arkode_default;
   double relative_tolerance = 1e-6;
-  double absolute_tolerance = 1e-10;  ///< on displacements [m] (rotations [rad] alike)
+  /// ε: error per step relative to the running vibration amplitude (vibration control).
+  double vibration_tolerance = 1e-6;
+  /// On displacements [m] (rotations [rad] alike): the tolerance itself (absolute control) or
+  /// the floor under ε A_i (vibration control).
+  double absolute_tolerance = 1e-10;
   /// Velocities get absolute_tolerance × velocity_scale [1/s] as their absolute tolerance.
   double velocity_scale = 1e3;
+  /// Output samples per block of the running amplitude; A_i spans the current and last 3 blocks.
+  int amplitude_block = 200;
+  /// Reference state r (2n + m) of vibration control; empty = the initial state y0 with its
+  /// velocities zeroed.
+  std::vector<double> reference_state;
   double fixed_step = 0.0;  ///< RK4 step [s]; 0 = output interval / 20
   long max_steps = 100000000;
   /// A displacement beyond this is a runaway (e.g. the shaft left its bearings) [m].
