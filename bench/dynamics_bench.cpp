@@ -8,6 +8,7 @@
 
 #include "raceway/io/case_config.hpp"
 #include "raceway/model/equilibrium.hpp"
+#include "raceway/run/run_case.hpp"
 #include "raceway/solver/integrator.hpp"
 
 namespace {
@@ -83,6 +84,26 @@ void BM_RailPitRhs(benchmark::State& state) {
   time_rhs(state, io::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/rail_axle_pit.toml"));
 }
 BENCHMARK(BM_RailPitRhs);
+
+// One recorded row of the thesis case with the default channels (run::fill_row: one rhs for
+// the accelerations, bearing monitors: peak pressures and load zones), the shaft displaced as in
+// a run so that the load zone moves.
+void BM_ThesisRecorderRow(benchmark::State& state) {
+  const io::Case c = thesis_case(8);
+  model::SystemData data = model::make_data(c.system);
+  std::vector<double> y = equilibrium_state(c, data);
+  run::Recorder recorder = run::make_recorder(c.system);
+  double t = 0.0;
+  const std::vector<double> y0 = y;
+  for (auto _ : state) {
+    y[0] = y0[0] + 5e-9 * std::sin(1e4 * t);  // nanometres, as the thesis shaft vibrates
+    run::fill_row(c.system, data, recorder, t, y);
+    benchmark::DoNotOptimize(recorder.row.data());
+    t += 5e-5;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ThesisRecorderRow);
 
 void BM_ThesisSimulatedSecondsPerWallSecond(benchmark::State& state) {
   const int balls = static_cast<int>(state.range(0));

@@ -40,6 +40,7 @@ class ContactMonitor {
   static constexpr int kTerms = 16;       ///< Chebyshev terms (coefficients fall to ~1e-13 by 12)
   static constexpr int kScan = 120;       ///< load-zone scan points (3°)
   static constexpr int kBisections = 38;  ///< edge to 2π/120/2^38 ≈ 2e-13 rad
+  static constexpr int kCoarse = 14;      ///< bisections before Newton: a 6e-6 rad bracket
 
   /// Tabulates the pressure coefficients of `model` (kept by reference: it must outlive this).
   explicit ContactMonitor(const BearingModel& model);
@@ -110,14 +111,30 @@ class ContactMonitor {
 
   struct Predicate;
 
-  // Offset from ψ_m of the edge in scan interval [ψ_m, ψ_m + step] (state `here` at ψ_m), by
-  // bisection: the lower end moves by halving steps h_i = step/2^i, its cos/sin by rotation with
-  // the tabulated cos/sin h_i (no libm call).
+  // Offset from ψ_m of the edge in scan interval [ψ_m, ψ_m + step] (state `here` at ψ_m): by
+  // bisection to a bracket of step/2^13 (the lower end moves by halving steps h_i = step/2^i,
+  // its cos/sin by rotation with the tabulated cos/sin h_i, no libm call), then Newton on the
+  // smooth margin that decides the edge there (Predicate::root: 1e-16 rad in 3 steps from a
+  // 6e-6 rad bracket); where two margins change sign in the bracket, bisection to 2e-13 rad.
   double scan_edge(const Predicate& test, int m, bool here) const {
     const double step = 2.0 * kPi / kScan;
     double a = 0.0;
     double ca = scan_cos_[m], sa = scan_sin_[m];
-    for (int i = 1; i < kBisections; ++i) {
+    for (int i = 1; i < kCoarse; ++i) {
+      const double cm = ca * half_cos_[i] - sa * half_sin_[i];
+      const double sm = sa * half_cos_[i] + ca * half_sin_[i];
+      if (test(cm, sm) == here) {
+        a += step / static_cast<double>(1ull << i);
+        ca = cm;
+        sa = sm;
+      }
+    }
+    const double width = step / static_cast<double>(1ull << (kCoarse - 1));
+    double root = 0.0;
+    if (test.root(ca, sa, half_cos_[kCoarse - 1], half_sin_[kCoarse - 1], width, root)) {
+      return a + root;
+    }
+    for (int i = kCoarse; i < kBisections; ++i) {
       const double cm = ca * half_cos_[i] - sa * half_sin_[i];
       const double sm = sa * half_cos_[i] + ca * half_sin_[i];
       if (test(cm, sm) == here) {
@@ -153,6 +170,57 @@ class ContactMonitor {
         return (p * p + q * q > a2) & (!one_sided | (p > 0.0));
       }
       return r0 + rc * c + rs * s + std::abs(tc * c + ts * s) * end > 0.0;
+    }
+
+    // The edge in [ψ_a, ψ_a + w] (cos/sin of ψ_a and of w given) by Newton on the one smooth
+    // margin whose sign changes there: balls f = p² + q² − A² or, for a one-sided groove, f = p;
+    // rollers f = radial ± tilt·end with the tilt's sign fixed. False (no root written) when
+    // none or two change sign, or Newton leaves the bracket.
+    bool root(double ca, double sa, double cw, double sw, double w, double& x) const {
+      const double cb = ca * cw - sa * sw, sb = sa * cw + ca * sw;
+      // f = f0 + fc c + fs s (linear margins) or the ball's quadratic, by kind.
+      int kind = 0;  // 1: ball quadratic, 2: ball p, 3: roller linear
+      double f0 = 0.0, fc = 0.0, fs = 0.0;
+      if (ball) {
+        const auto g = [&](double c, double s) {
+          const double p = p0 + pc * c + ps * s, q = q0 + qc * c + qs * s;
+          return p * p + q * q - a2;
+        };
+        const bool g_flips = (g(ca, sa) > 0.0) != (g(cb, sb) > 0.0);
+        const bool p_flips =
+            one_sided && ((p0 + pc * ca + ps * sa > 0.0) != (p0 + pc * cb + ps * sb > 0.0));
+        if (g_flips == p_flips) return false;
+        kind = g_flips ? 1 : 2;
+        f0 = p0, fc = pc, fs = ps;
+      } else {
+        const double ta = tc * ca + ts * sa, tb = tc * cb + ts * sb;
+        if ((ta > 0.0) != (tb > 0.0)) return false;
+        const double sign = ta > 0.0 ? end : -end;
+        kind = 3;
+        f0 = r0, fc = rc + sign * tc, fs = rs + sign * ts;
+      }
+      x = 0.5 * w;
+      for (int iteration = 0; iteration < 3; ++iteration) {
+        // cos/sin of ψ_a + x by rotation; |x| ≤ 1e-5 makes the series exact to round-off.
+        const double x2 = x * x;
+        const double cx = 1.0 - x2 * (0.5 - x2 / 24.0),
+                     sx = x * (1.0 - x2 * (1.0 / 6.0 - x2 / 120.0));
+        const double c = ca * cx - sa * sx, s = sa * cx + ca * sx;  // d/dx: (−s, c)
+        double f = 0.0, slope = 0.0;
+        if (kind == 1) {
+          const double p = p0 + pc * c + ps * s, q = q0 + qc * c + qs * s;
+          f = p * p + q * q - a2;
+          slope = 2.0 * p * (ps * c - pc * s) + 2.0 * q * (qs * c - qc * s);
+        } else {
+          f = f0 + fc * c + fs * s;
+          slope = fs * c - fc * s;
+        }
+        if (!(std::abs(slope) > 0.0)) return false;
+        x -= f / slope;
+        if (!(x >= -0.5 * w && x <= 1.5 * w)) return false;
+      }
+      if (!(x >= 0.0 && x <= w)) return false;
+      return true;
     }
   };
   Predicate predicate(const Vector5& u) const {
