@@ -255,7 +255,11 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
     // velocities the scaled one.
     tol_data[i] = options.absolute_tolerance * (i >= n && i < 2 * n ? options.velocity_scale : 1.0);
   }
-  RunningAmplitude amplitude(vibration ? y0.size() : 0, options.amplitude_block);
+  // A block spans at least 10 ms, so that at a very high output rate the window still sees a
+  // whole period of the slower vibrations (at 20 kHz and below the 200 samples are longer).
+  const int block =
+      std::max(options.amplitude_block, static_cast<int>(std::ceil(0.01 / output_interval - 1e-9)));
+  RunningAmplitude amplitude(vibration ? y0.size() : 0, block);
   std::vector<double> vibrating;  // states relative to the base, for the running amplitude
   if (vibration) {
     problem.relative_tolerance = options.relative_tolerance;

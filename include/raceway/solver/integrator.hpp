@@ -58,7 +58,8 @@ struct Options {
   double absolute_tolerance = 1e-10;
   /// Velocities get absolute_tolerance × velocity_scale [1/s] as their absolute tolerance.
   double velocity_scale = 1e3;
-  /// Output samples per block of the running amplitude; A_i spans the current and last 3 blocks.
+  /// Output samples per block of the running amplitude (at least 10 ms of output); A_i spans
+  /// the current and the last 3 blocks.
   int amplitude_block = 200;
   /// Reference state r (2n + m) of vibration control; empty = the initial state y0 with its
   /// velocities zeroed.
