@@ -19,6 +19,7 @@ packages=(
   libbenchmark-dev      # benchmarks
   clang-format          # code style
   ccache                # compiler cache: rebuilds and repeated CI builds reuse objects
+  ninja-build           # build tool: scripts/test.sh builds with Ninja when present
   python3-matplotlib    # `raceway report` figures (drawn by /usr/bin/python3)
   python3-h5py          # reading results files from Python (docs/results.md)
 )

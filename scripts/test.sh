@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
-# Install what is missing, then build and run the whole test suite under AddressSanitizer +
-# UndefinedBehaviorSanitizer (optimised at -O1, warnings are errors; the benchmarks are built
-# too, so they cannot rot). One build: two (optimised + sanitised) took 21 min on the 2-core CI
-# machine, the sanitised one alone finds everything the optimised run did and more.
-# An optimised build with tests: cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && ctest.
+# Install what is missing, then build and run the whole test suite twice, each pass in its own
+# build directory, one after the other; warnings are errors in both:
+#   1. release     (build-release): optimised (-O3, CMAKE_BUILD_TYPE=Release), tests and
+#                  benchmarks: what users run;
+#   2. sanitizers  (build-asan): AddressSanitizer + UndefinedBehaviorSanitizer at -O1 with debug
+#                  information; the benchmarks are built too, so they cannot rot.
+# Fails as soon as either pass fails. The build is a unity build through ccache when ccache is
+# installed (cmake/build_speed.cmake), with Ninja when it is installed; CCACHE_DISABLE=1 builds
+# everything from scratch. On the 2-core CI machine a fresh clone takes about 12 min without a
+# warm cache (docs/building.md has the figures).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -12,16 +17,23 @@ jobs="$(nproc)"
 run_suite() {  # name build-dir cmake-args...
   local name=$1 dir=$2
   shift 2
+  local generator=()
+  # A build directory keeps the generator it was configured with; a new one gets Ninja.
+  if [ ! -f "$dir/CMakeCache.txt" ] && command -v ninja > /dev/null; then generator=(-G Ninja); fi
+  mkdir -p "$dir"
+  local start=$SECONDS
   echo "== $name: configure and build ($dir)"
-  cmake -S . -B "$dir" -DRACEWAY_WERROR=ON "$@" > "$dir/configure.log" 2>&1 || {
-    cat "$dir/configure.log"; return 1; }
-  cmake --build "$dir" -j"$jobs"
-  echo "== $name: tests"
-  ctest --test-dir "$dir" --output-on-failure -j"$jobs"
+  cmake -S . -B "$dir" "${generator[@]}" -DRACEWAY_WERROR=ON "$@" > "$dir/configure.log" 2>&1 || {
+    cat "$dir/configure.log"; echo "== $name: configure FAILED"; return 1; }
+  cmake --build "$dir" -j"$jobs" || { echo "== $name: build FAILED"; return 1; }
+  local built=$SECONDS
+  echo "== $name: built in $((built - start)) s; tests"
+  ctest --test-dir "$dir" --output-on-failure -j"$jobs" || { echo "== $name: tests FAILED"; return 1; }
+  echo "== $name: passed (build $((built - start)) s, tests $((SECONDS - built)) s)"
 }
 
-mkdir -p build-asan
+run_suite release build-release -DCMAKE_BUILD_TYPE=Release -DRACEWAY_BUILD_BENCHMARKS=ON
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   run_suite sanitizers build-asan -DCMAKE_BUILD_TYPE=Debug -DRACEWAY_SANITIZE=ON \
   -DRACEWAY_BUILD_BENCHMARKS=ON -DCMAKE_CXX_FLAGS="-O1"
-echo "== all test suites passed"
+echo "== all test suites passed (release, sanitizers) in $SECONDS s"

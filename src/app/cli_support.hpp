@@ -4,9 +4,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "raceway/core/error.hpp"
 #include "raceway/core/units.hpp"
 
 namespace raceway::app {
+
+/// Where an InputError about a command-line option points.
+inline const SourceLocation command_line{"<command line>", 0};
 
 /// Parse an option value such as "1797 rpm" into SI; InputError naming the option otherwise.
 double parse_option_quantity(const std::string& text, units::Dimension dimension,

@@ -25,8 +25,6 @@
 namespace raceway::app {
 namespace {
 
-const SourceLocation command_line{"<command line>", 0};
-
 struct Options {
   std::string file;
   std::string signal_name;

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <system_error>
 
+#include "cli_support.hpp"
 #include "raceway/core/error.hpp"
 
 extern char** environ;
@@ -27,7 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const SourceLocation command_line{"<command line>", 0};
 const SourceLocation environment{"<environment>", 0};
 constexpr const char* kPackages = "python3-matplotlib";
 
@@ -131,7 +131,7 @@ std::string tail(const std::string& text, std::size_t lines = 6) {
 }
 
 // The plotting script: installed next to the executable (<prefix>/share/raceway), else the
-// source tree this binary was built from (RACEWAY_REPORT_SCRIPT, a compile definition).
+// source tree this binary was built from (source_tree_report_script()).
 std::string report_script() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
@@ -140,7 +140,7 @@ std::string report_script() {
         exe.parent_path().parent_path() / "share" / "raceway" / "raceway_report.py";
     if (fs::is_regular_file(installed, ec)) return installed.string();
   }
-  const fs::path source = RACEWAY_REPORT_SCRIPT;
+  const fs::path source = source_tree_report_script();
   if (fs::is_regular_file(source, ec)) return source.string();
   throw InputError(environment, "raceway_report.py", "\"" + source.string() + "\"",
                    "the plotting script is missing",

@@ -46,4 +46,10 @@ ReportResult write_report(const std::string& input, const std::string& directory
 /// The --signal, --body, --size, --dpi options of `raceway report`.
 void add_report_options(CLI::App& command, ReportOptions& options);
 
+/// python/raceway_report.py in the source tree this executable was built from: an absolute path
+/// of the build, defined in a source that CMake generates (report_script_path.cpp in the build
+/// directory) so that no other source of the executable depends on where the tree is (ccache
+/// hits from a clone in another directory).
+const char* source_tree_report_script();
+
 }  // namespace raceway::app

@@ -3,14 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "raceway/contact/hertz_point.hpp"
 #include "raceway/contact/line_contact.hpp"
 
 namespace raceway::bearing {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 RaceContact from_point(const contact::PointContact& contact, double load) {
   const contact::PointContactState state = contact::evaluate(contact, load);
@@ -102,7 +101,7 @@ PressurePeak peak_pressure(const std::vector<ElementResult>& elements) {
 
 double load_zone_half_angle(const BearingModel& model, const Vector5& u) {
   constexpr int samples = 3600;
-  const double step = 2.0 * kPi / samples;
+  const double step = 2.0 * std::numbers::pi / samples;
   auto loaded = [&](double psi) { return deflection_at(model, u, psi) > 0.0; };
   // Edge between a and b (loaded(a) != loaded(b)) by bisection.
   auto edge = [&](double a, double b) {
@@ -135,10 +134,10 @@ double load_zone_half_angle(const BearingModel& model, const Vector5& u) {
     }
     previous = now;
   }
-  if (!any_change) return first ? kPi : 0.0;
+  if (!any_change) return first ? std::numbers::pi : 0.0;
   // A run that was open at 2π joins the one that contained ψ = 0.
   if (previous)
-    measure += 2.0 * kPi - start + (first ? first_end : 0.0);
+    measure += 2.0 * std::numbers::pi - start + (first ? first_end : 0.0);
   else if (first)
     measure += first_end;
   return 0.5 * measure;

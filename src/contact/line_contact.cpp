@@ -1,14 +1,11 @@
 #include "raceway/contact/line_contact.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "raceway/contact/hertz_point.hpp"
 
 namespace raceway::contact {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
-
 double palmgren_reference_compliance() {
   const geometry::Material steel{2.075e11, 0.3, 7810.0};
   return compliance(steel, steel);
@@ -33,8 +30,8 @@ LineContactState evaluate(const LineContact& contact, double load) {
   if (!(load > 0.0)) return state;
   const double q = load / contact.length;  // load per unit length [N/m]
   const double R = contact.effective_radius;
-  state.half_width = std::sqrt(4.0 * q * R * contact.compliance / kPi);
-  state.max_pressure = std::sqrt(q / (kPi * R * contact.compliance));
+  state.half_width = std::sqrt(4.0 * q * R * contact.compliance / std::numbers::pi);
+  state.max_pressure = std::sqrt(q / (std::numbers::pi * R * contact.compliance));
   state.approach = std::pow(load / contact.stiffness_constant, 1.0 / palmgren_exponent);
   return state;
 }

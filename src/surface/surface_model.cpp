@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -10,8 +11,7 @@
 namespace raceway::surface {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // x wrapped into [−π, π] without a loop (angles grow without bound during a run).
 double wrap(double x) {
@@ -225,7 +225,7 @@ void extra_clearance(const SurfaceModel& m, const RingAngles& angles, std::span<
         case Surface::element: {
           if (j != pit.element) continue;
           const double so = m.element_radius * wrap(pit.angle + spin);
-          const double si = m.element_radius * wrap(pit.angle + spin - kPi);
+          const double si = m.element_radius * wrap(pit.angle + spin - std::numbers::pi);
           drop = pit.outer_drop.at(so) + pit.inner_drop.at(si);
           if (rates) {
             drop_rate = (pit.outer_drop.slope(so) + pit.inner_drop.slope(si)) * m.element_radius *

@@ -11,11 +11,12 @@
 
 #include "raceway/core/error.hpp"
 #include "raceway/io/bearing_config.hpp"
+#include "support/constants.hpp"
 
 namespace raceway::analysis {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+using ::raceway::test::constants::kTwoPi;
 constexpr double kShaftHz = 1797.0 / 60.0;
 constexpr double kLine = 0.5;  // [m/s^2] at BPFO
 

@@ -10,11 +10,12 @@
 #include <string>
 
 #include "raceway/io/bearing_config.hpp"
+#include "support/constants.hpp"
 
 namespace raceway::analysis {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+using ::raceway::test::constants::kTwoPi;
 
 // A run of 1000 samples: the shaft ramps up to 1797 rpm over the first 100, then turns
 // steadily; the housing is shaken by a measured record that is not on this machine.

@@ -10,11 +10,12 @@
 #include "raceway/analysis/fault_families.hpp"
 #include "raceway/analysis/stored_frequencies.hpp"
 #include "raceway/io/bearing_config.hpp"
+#include "support/constants.hpp"
 
 namespace raceway::analysis {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+using ::raceway::test::constants::kTwoPi;
 
 // 1 s at 10 kHz (Δf = 1 Hz) of the sum of amplitude · cos(2π f t).
 io::SampledSignal record(std::initializer_list<std::pair<double, double>> lines) {

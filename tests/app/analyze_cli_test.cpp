@@ -11,16 +11,12 @@
 #include <string>
 
 #include "app/cli_runner.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-nlohmann::json json_of(const CliResult& r) {
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
-}
 
 // A plain CSV "t,accel [g]" at 2 kHz, 1 s: 1.2 g at 50.5 Hz + 0.4 g at 310.25 Hz (off-bin).
 class AnalyzeCli : public ::testing::Test {
@@ -153,7 +149,7 @@ std::string cwru_directory() {
 TEST(AnalyzeCliCwru, InnerRaceEnvelopeLabelledBpfi) {
   const std::string dir = cwru_directory();
   if (dir.empty())
-    GTEST_SKIP() << "CWRU data not found at " RACEWAY_SOURCE_DIR "/../shared/data/cwru";
+    GTEST_SKIP() << "CWRU data not found at " << RACEWAY_SOURCE_DIR << "/../shared/data/cwru";
   const auto j = json_of(run_cli("analyze '" + dir +
                                  "/IR007_0.mat' --signal X105_DE_time "
                                  "--sample-rate '12 kHz' --envelope --bearing 'SKF 6205-2RS JEM' "

@@ -1,14 +1,18 @@
 // Runs the real `raceway` executable for CLI tests and captures its output and exit code.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+
+#include "support/test_paths.hpp"
 
 namespace raceway::test {
 
@@ -39,6 +43,12 @@ inline CliResult run_cli(const std::string& args) {
   result.err = text.str();
   std::remove(err_path);
   return result;
+}
+
+/// The JSON that a successful run printed; a failed expectation (and an empty object) otherwise.
+inline nlohmann::json json_of(const CliResult& r) {
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
 }
 
 }  // namespace raceway::test

@@ -9,11 +9,6 @@
 namespace raceway::test {
 namespace {
 
-nlohmann::json json_of(const CliResult& r) {
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  return nlohmann::json::parse(r.out);
-}
-
 // A fundamental of `raceway freq --json` by family (outer, inner, element, cage, shaft) or bsf.
 double hz(const nlohmann::json& freq, const char* family) {
   return freq["fault_frequencies"][family].get<double>();

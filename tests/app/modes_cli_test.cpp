@@ -11,6 +11,7 @@
 
 #include "app/cli_runner.hpp"
 #include "raceway/io/results_file.hpp"
+#include "support/shell_command.hpp"
 
 namespace raceway::test {
 namespace {
@@ -20,12 +21,6 @@ namespace fs = std::filesystem;
 std::string temp_path(const std::string& name) {
   return (fs::temp_directory_path() / ("raceway_modes_" + std::to_string(::getpid()) + "_" + name))
       .string();
-}
-
-std::string quoted(const std::string& path) {
-  std::string q(1, '\'');
-  q.append(path).push_back('\'');
-  return q;
 }
 
 // Thesis 2-DOF case: the example's comment gives 483 Hz for the radial natural frequency; the

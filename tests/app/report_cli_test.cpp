@@ -21,18 +21,13 @@
 #include "../support/png_header.hpp"
 #include "app/cli_runner.hpp"
 #include "support/scratch_directory.hpp"
+#include "support/shell_command.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Shell-quoted (built by append: GCC 12's -Wrestrict misfires on "'" + std::string).
-std::string quoted(const std::string& text) {
-  std::string q(1, '\'');
-  q.append(text).push_back('\'');
-  return q;
-}
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

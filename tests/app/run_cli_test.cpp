@@ -13,7 +13,7 @@
 namespace raceway::test {
 namespace {
 
-std::string temp_path(const std::string& name) {
+std::string run_temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("raceway_run_test_" + name)).string();
 }
 
@@ -32,7 +32,7 @@ double line_amplitude(const std::vector<double>& x, double sample_rate, double f
 }
 
 TEST(CliRun, ShortRunWritesCompleteResultsWithUnits) {
-  const std::string out = temp_path("2dof.h5");
+  const std::string out = run_temp_path("2dof.h5");
   std::filesystem::remove(out);
   const auto r =
       run_cli("run examples/thesis_2dof.toml -o '" + out + "' --duration '20 ms' --quiet --json");
@@ -70,7 +70,7 @@ TEST(CliRun, ShortRunWritesCompleteResultsWithUnits) {
 // transient is the ball passage frequency Z·f_c (thesis Fig. 6.14: 280 Hz at 5000 rpm), within
 // one frequency bin.
 TEST(CliRun, ThesisFiveDofBallPassageLine) {
-  const std::string out = temp_path("5dof.h5");
+  const std::string out = run_temp_path("5dof.h5");
   const auto r = run_cli("run examples/thesis_5dof.toml -o '" + out + "' --quiet --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto results = io::read_results(out);
@@ -95,7 +95,7 @@ TEST(CliRun, ThesisFiveDofBallPassageLine) {
 }
 
 TEST(CliRun, BadCaseWritesNothing) {
-  const std::string out = temp_path("bad.h5");
+  const std::string out = run_temp_path("bad.h5");
   std::filesystem::remove(out);
   const auto r = run_cli("run tests/app/data/bad_groove.toml -o '" + out + "' --quiet");
   EXPECT_EQ(r.exit_code, 2);
@@ -104,7 +104,7 @@ TEST(CliRun, BadCaseWritesNothing) {
 }
 
 TEST(CliRun, DivergingRunKeepsWhatWasRecorded) {
-  const std::string out = temp_path("runaway.h5");
+  const std::string out = run_temp_path("runaway.h5");
   const auto r = run_cli("run tests/app/data/runaway.toml -o '" + out + "' --quiet");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("runaway"), std::string::npos) << r.err;
@@ -119,7 +119,7 @@ TEST(CliRun, HelpAndCsv) {
   const auto help = run_cli("run --help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("--sample-rate"), std::string::npos);
-  const std::string out = temp_path("2dof.csv");
+  const std::string out = run_temp_path("2dof.csv");
   const auto r =
       run_cli("run examples/thesis_2dof.toml -o '" + out + "' --csv --duration '5 ms' --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;

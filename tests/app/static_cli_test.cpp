@@ -13,16 +13,12 @@
 
 #include "app/cli_runner.hpp"
 #include "raceway/statics/bearing_set.hpp"
+#include "support/constants.hpp"
 
 namespace raceway::test {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-nlohmann::json json_of(const CliResult& r) {
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  return nlohmann::json::parse(r.out);
-}
+using ::raceway::test::constants::kPi;
 
 // A case file written to a private temporary directory.
 std::string write_case(const std::string& name, const std::string& text) {

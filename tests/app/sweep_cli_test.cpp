@@ -20,8 +20,10 @@
 #include "raceway/sweep/case_runner.hpp"
 #include "raceway/sweep/dataset_file.hpp"
 #include "support/png_header.hpp"
+#include "support/same_bits.hpp"
 #include "support/scratch_directory.hpp"
 #include "support/shell_command.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::test {
 namespace {
@@ -65,10 +67,6 @@ std::vector<std::size_t> journaled_cases(const std::string& journal) {
     at = end;
   }
   return cases;
-}
-
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
 // Run `raceway sweep` in a child, SIGKILL it once a few cases are journaled, check the

@@ -11,11 +11,12 @@
 #include "raceway/bearing/reference_bearings.hpp"
 #include "raceway/contact/hertz_point.hpp"
 #include "raceway/contact/line_contact.hpp"
+#include "support/constants.hpp"
 
 namespace raceway::bearing {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using ::raceway::test::constants::kPi;
 constexpr double kDeg = kPi / 180.0;
 
 // Central finite difference of F at u, step h per DOF (lengths) and h/L (rotations).

@@ -11,6 +11,7 @@
 #include "raceway/bearing/reference_bearings.hpp"
 #include "raceway/io/case_config.hpp"
 #include "raceway/model/system.hpp"
+#include "support/test_paths.hpp"
 
 // The replacements below pair operator new with malloc and operator delete with free, as the
 // standard allows; GCC 12 at -O1 inlines them and warns falsely (-Wmismatched-new-delete).

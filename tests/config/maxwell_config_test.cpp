@@ -8,6 +8,7 @@
 
 #include "raceway/core/error.hpp"
 #include "raceway/io/case_config.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::io {
 namespace {

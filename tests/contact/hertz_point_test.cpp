@@ -6,11 +6,12 @@
 #include <limits>
 
 #include "raceway/io/bearing_config.hpp"
+#include "support/constants.hpp"
 
 namespace raceway::contact {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using ::raceway::test::constants::kPi;
 const double kInf = std::numeric_limits<double>::infinity();
 
 geometry::Material steel() {

@@ -6,11 +6,12 @@
 
 #include "raceway/contact/hertz_point.hpp"
 #include "raceway/io/bearing_config.hpp"
+#include "support/constants.hpp"
 
 namespace raceway::contact {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using ::raceway::test::constants::kPi;
 
 // Palmgren, in his units (Harris eq. 6.52): δ[mm] = 3.84e-5 Q[N]^0.9 / l[mm]^0.8.
 TEST(LineContact, PalmgrenDeflectionInItsOwnUnits) {

@@ -8,6 +8,7 @@
 
 #include "raceway/core/error.hpp"
 #include "raceway/statics/bearing_set.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::io {
 namespace {

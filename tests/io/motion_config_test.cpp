@@ -10,11 +10,13 @@
 #include <numbers>
 #include <string>
 
+#include "support/constants.hpp"
+
 namespace raceway::io {
 namespace {
 
 constexpr double kG = 9.80665;
-constexpr double kPi = std::numbers::pi;
+using ::raceway::test::constants::kPi;
 // Run parameters passed to read_excitation.
 constexpr double kDuration = 1.0;
 constexpr double kSampleRate = 20000.0;

@@ -15,6 +15,7 @@
 #include "raceway/core/error.hpp"
 #include "raceway/io/results_file.hpp"
 #include "support/scratch_directory.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::io {
 namespace {
@@ -110,7 +111,7 @@ std::string cwru_directory() {
 TEST(SignalInput, ReadsMatlabFileOfCwru) {
   const std::string dir = cwru_directory();
   if (dir.empty())
-    GTEST_SKIP() << "CWRU data not found at " RACEWAY_SOURCE_DIR "/../shared/data/cwru";
+    GTEST_SKIP() << "CWRU data not found at " << RACEWAY_SOURCE_DIR << "/../shared/data/cwru";
   const std::string path = dir + "/IR007_0.mat";
   const auto signal = read_signal(path, "X105_DE_time", 12000.0);
   EXPECT_GT(signal.values.size(), 100000u);  // ≈ 10 s at 12 kHz

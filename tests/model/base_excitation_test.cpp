@@ -12,10 +12,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include "support/constants.hpp"
+
 namespace raceway::model {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using ::raceway::test::constants::kPi;
 constexpr double kG = 9.80665;
 
 // Central differences of d and v, compared with v and a; `scale_v`, `scale_a` are the

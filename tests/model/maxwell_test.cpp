@@ -12,11 +12,12 @@
 #include "raceway/model/modes.hpp"
 #include "raceway/model/system.hpp"
 #include "raceway/solver/integrator.hpp"
+#include "support/constants.hpp"
 
 namespace raceway::model {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+using ::raceway::test::constants::kTwoPi;
 
 solver::Options tight() {
   solver::Options o;

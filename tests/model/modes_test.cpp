@@ -12,11 +12,13 @@
 #include "raceway/io/case_config.hpp"
 #include "raceway/model/equilibrium.hpp"
 #include "raceway/statics/bearing_set.hpp"
+#include "support/constants.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::model {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+using ::raceway::test::constants::kTwoPi;
 
 // ground —k1— m1 —k2— m2 along x.
 System spring_chain(double m1, double m2, double k1, double k2, double damping = 0.0) {

@@ -8,6 +8,7 @@
 #include "raceway/model/equilibrium.hpp"
 #include "raceway/solver/integrator.hpp"
 #include "raceway/statics/bearing_set.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::model {
 namespace {

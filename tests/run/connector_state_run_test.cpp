@@ -8,6 +8,7 @@
 
 #include "raceway/io/case_config.hpp"
 #include "raceway/run/run_case.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::run {
 namespace {

@@ -12,6 +12,7 @@
 #include "raceway/kinematics/frequencies.hpp"
 #include "raceway/signal/envelope.hpp"
 #include "raceway/signal/peaks.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::signal {
 namespace {
@@ -48,7 +49,8 @@ CwruResult analyse(const std::string& dir, const std::string& file, const std::s
 
 TEST(CwruEnvelope, InnerRaceX105StrongestLineIsBpfi) {
   const auto dir = cwru_directory();
-  if (!dir) GTEST_SKIP() << "CWRU data not found at " RACEWAY_SOURCE_DIR "/../shared/data/cwru";
+  if (!dir)
+    GTEST_SKIP() << "CWRU data not found at " << RACEWAY_SOURCE_DIR << "/../shared/data/cwru";
   const auto r = analyse(*dir, "IR007_0.mat", "X105");
   EXPECT_NEAR(r.shaft_hz, 1797.0 / 60.0, 1e-9);
   EXPECT_TRUE(r.envelope.band_automatic);
@@ -61,7 +63,8 @@ TEST(CwruEnvelope, InnerRaceX105StrongestLineIsBpfi) {
 
 TEST(CwruEnvelope, OuterRaceX130StrongestLineIsBpfo) {
   const auto dir = cwru_directory();
-  if (!dir) GTEST_SKIP() << "CWRU data not found at " RACEWAY_SOURCE_DIR "/../shared/data/cwru";
+  if (!dir)
+    GTEST_SKIP() << "CWRU data not found at " << RACEWAY_SOURCE_DIR << "/../shared/data/cwru";
   const auto r = analyse(*dir, "OR007_6_0.mat", "X130");
   EXPECT_NEAR(r.shaft_hz, 1796.0 / 60.0, 0.5 / 60.0);
   EXPECT_TRUE(r.envelope.band_automatic);

@@ -7,11 +7,12 @@
 #include <random>
 
 #include "raceway/signal/peaks.hpp"
+#include "support/constants.hpp"
 
 namespace raceway::signal {
 namespace {
 
-constexpr double two_pi = 2.0 * std::numbers::pi;
+using ::raceway::test::constants::kTwoPi;
 
 // AM carrier (1 + m cos 2πf_m t) cos 2πf_c t in a user band: the envelope spectrum's strongest
 // line is at f_m (bin-centred here, so exactly) with height m within 0.5 % (issue #6).
@@ -21,7 +22,7 @@ TEST(EnvelopeSpectrum, AmplitudeModulatedCarrierGivesModulationLine) {
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) / fs;
-    x[i] = (1.0 + depth * std::cos(two_pi * modulation * t)) * std::cos(two_pi * carrier * t);
+    x[i] = (1.0 + depth * std::cos(kTwoPi * modulation * t)) * std::cos(kTwoPi * carrier * t);
   }
   const auto result = envelope_spectrum(x, fs, {.band = FrequencyBand{1800.0, 2200.0}});
   EXPECT_FALSE(result.band_automatic);
@@ -47,8 +48,8 @@ TEST(EnvelopeSpectrum, KurtogramFindsResonanceOfImpulses) {
   for (std::size_t i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) / fs;
     const double since_impact = std::fmod(t, 1.0 / fault);
-    x[i] = std::exp(-600.0 * since_impact) * std::sin(two_pi * resonance * since_impact) +
-           3.0 * std::sin(two_pi * 25.0 * t) + noise(generator);
+    x[i] = std::exp(-600.0 * since_impact) * std::sin(kTwoPi * resonance * since_impact) +
+           3.0 * std::sin(kTwoPi * 25.0 * t) + noise(generator);
   }
   const Kurtogram kurtogram = fast_kurtogram(x, fs);
   EXPECT_LE(kurtogram.best_band.low, resonance);

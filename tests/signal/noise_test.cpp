@@ -11,11 +11,12 @@
 #include <vector>
 
 #include "raceway/signal/statistics.hpp"
+#include "support/constants.hpp"
 
 namespace raceway::signal {
 namespace {
 
-constexpr double two_pi = 2.0 * std::numbers::pi;
+using ::raceway::test::constants::kTwoPi;
 
 // An offset sine (phase 0.3 rad) that is not periodic in the record (the mean must not count as
 // signal power).
@@ -24,7 +25,7 @@ std::vector<double> offset_sine(std::size_t n, double sample_rate, double freque
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i) {
     x[i] = offset +
-           amplitude * std::sin(two_pi * frequency * static_cast<double>(i) / sample_rate + 0.3);
+           amplitude * std::sin(kTwoPi * frequency * static_cast<double>(i) / sample_rate + 0.3);
   }
   return x;
 }
@@ -107,9 +108,9 @@ TEST(MeasurementNoise, ReproducibleBySeed) {
   const double u1 = 1.0 - static_cast<double>(generator() >> 11) / 9007199254740992.0;
   const double u2 = static_cast<double>(generator() >> 11) / 9007199254740992.0;
   EXPECT_DOUBLE_EQ(zero_mean_unit[0] - reference[0],
-                   std::sqrt(-2.0 * std::log(u1)) * std::cos(two_pi * u2));
+                   std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2));
   EXPECT_DOUBLE_EQ(zero_mean_unit[1] - reference[1],
-                   std::sqrt(-2.0 * std::log(u1)) * std::sin(two_pi * u2));
+                   std::sqrt(-2.0 * std::log(u1)) * std::sin(kTwoPi * u2));
 }
 
 TEST(MeasurementNoise, ConstantSignalUnchangedAndBadSnrRejected) {

@@ -8,11 +8,12 @@
 #include <stdexcept>
 
 #include "raceway/signal/peaks.hpp"
+#include "support/constants.hpp"
 
 namespace raceway::signal {
 namespace {
 
-constexpr double two_pi = 2.0 * std::numbers::pi;
+using ::raceway::test::constants::kTwoPi;
 
 // Sum of three sines off the bin grid: the flat-top window recovers each amplitude within 0.5 %
 // (its scalloping loss is < 0.02 %) and each frequency within one bin (issue #6).
@@ -24,7 +25,7 @@ TEST(AmplitudeSpectrum, FlatTopRecoversSumOfSines) {
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) / fs;
-    for (int j = 0; j < 3; ++j) x[i] += amplitude[j] * std::cos(two_pi * frequency[j] * t + j);
+    for (int j = 0; j < 3; ++j) x[i] += amplitude[j] * std::cos(kTwoPi * frequency[j] * t + j);
   }
   const Spectrum s = amplitude_spectrum(x, fs, Window::flattop);
   ASSERT_EQ(s.value.size(), n / 2 + 1);
@@ -43,7 +44,7 @@ TEST(AmplitudeSpectrum, BinCentredLineIsExactForEveryWindow) {
   const std::size_t n = 256;
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i) {
-    x[i] = 0.7 + 2.0 * std::cos(two_pi * 10.0 * static_cast<double>(i) / fs);
+    x[i] = 0.7 + 2.0 * std::cos(kTwoPi * 10.0 * static_cast<double>(i) / fs);
   }
   for (Window w : {Window::rectangular, Window::hann, Window::flattop}) {
     const Spectrum s = amplitude_spectrum(x, fs, w, false);
@@ -84,7 +85,7 @@ TEST(WelchPsd, SineIntegratesToMeanSquare) {
   const double fs = 1000.0;
   std::vector<double> x(50000);
   for (std::size_t i = 0; i < x.size(); ++i) {
-    x[i] = 3.0 * std::sin(two_pi * 87.3 * static_cast<double>(i) / fs);
+    x[i] = 3.0 * std::sin(kTwoPi * 87.3 * static_cast<double>(i) / fs);
   }
   for (Window w : {Window::hann, Window::flattop}) {
     const Spectrum psd = welch_psd(x, fs, {.segment_length = 2000, .overlap = 0.5, .window = w});

@@ -7,16 +7,18 @@
 #include <numeric>
 #include <random>
 
+#include "support/constants.hpp"
+
 namespace raceway::signal {
 namespace {
 
-constexpr double two_pi = 2.0 * std::numbers::pi;
+using ::raceway::test::constants::kTwoPi;
 
 // A sine over whole periods, sampled at its crests: crest factor √2, kurtosis 3/2, skewness 0,
 // rms A/√2, peak-to-peak 2A — closed forms, to rounding.
 TEST(Statistics, SineClosedForms) {
   std::vector<double> x(1000);
-  for (std::size_t i = 0; i < x.size(); ++i) x[i] = 2.0 * std::cos(two_pi * i / 100.0);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = 2.0 * std::cos(kTwoPi * i / 100.0);
   const auto s = compute_statistics(x);
   EXPECT_EQ(s.count, 1000u);
   EXPECT_NEAR(s.mean, 0.0, 1e-12);
@@ -70,7 +72,7 @@ TEST(Miles, ClosedForm) {
 // the peak-time error).
 TEST(FreeDecay, RecoversNaturalFrequencyAndDamping) {
   const double fn = 47.0, zeta = 0.02, fs = 5000.0;
-  const double wn = two_pi * fn;
+  const double wn = kTwoPi * fn;
   const double wd = wn * std::sqrt(1.0 - zeta * zeta);
   std::vector<double> x(10000);
   for (std::size_t i = 0; i < x.size(); ++i) {

@@ -12,11 +12,12 @@
 #include "raceway/bearing/element_results.hpp"
 #include "raceway/bearing/reference_bearings.hpp"
 #include "raceway/core/error.hpp"
+#include "support/constants.hpp"
 
 namespace raceway::statics {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using ::raceway::test::constants::kPi;
 
 BearingSetSpec pair_spec(const geometry::BearingGeometry& g, Arrangement arrangement,
                          PreloadMethod preload, double force) {

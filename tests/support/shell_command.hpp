@@ -27,6 +27,14 @@ inline std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
+/// `text` in single quotes for /bin/sh (built by append: GCC 12's -Wrestrict misfires on
+/// "'" + std::string).
+inline std::string quoted(const std::string& text) {
+  std::string q(1, '\'');
+  q.append(text).push_back('\'');
+  return q;
+}
+
 /// Run `command` with /bin/sh; stderr goes through a temporary file.
 inline CommandResult run_shell(const std::string& command) {
   char err_path[] = "/tmp/raceway_test_err_XXXXXX";

@@ -13,22 +13,20 @@
 #include "raceway/core/units.hpp"
 #include "raceway/io/case_config.hpp"
 #include "raceway/kinematics/frequencies.hpp"
+#include "support/same_bits.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::test {
 namespace {
 
 const std::string kSource = RACEWAY_SOURCE_DIR;
 
-sweep::SweepPlan plan_of(const std::string& text) {
+sweep::SweepPlan read_plan(const std::string& text) {
   return sweep::read_sweep_text(text, "case_runner_test.toml");
 }
 
-bool same_bits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
 TEST(SweepCase, SpeedAxisChangesTheRecordedSpeedExactly) {
-  const auto plan = plan_of("[sweep]\nbase = \"" + kSource + R"(/examples/thesis_2dof.toml"
+  const auto plan = read_plan("[sweep]\nbase = \"" + kSource + R"(/examples/thesis_2dof.toml"
 [[sweep.axis]]
 key = "simulation.duration"
 values = ["0.05 s"]
@@ -79,7 +77,7 @@ TEST(SweepCase, AmplitudeAtTheBallPassFrequencyMatchesADirectLineFit) {
   // The 2-DOF thesis shaft at 5000 rpm vibrates at the ball passage frequency Z·f_c (the free
   // contact angle kinematics: ≈ 280 Hz). The flat-top amplitude at "1*bpf" must equal the
   // amplitude of that line, found here by a direct DFT at the strongest frequency near it.
-  const auto plan = plan_of("[sweep]\nbase = \"" + kSource + R"(/examples/thesis_2dof.toml"
+  const auto plan = read_plan("[sweep]\nbase = \"" + kSource + R"(/examples/thesis_2dof.toml"
 [[sweep.axis]]
 key = "simulation.duration"
 values = ["0.2 s"]
@@ -129,8 +127,8 @@ signal = "shaft.acceleration.x"
 [sweep.record]
 signals = ["shaft.acceleration.x"]
 )";
-  const auto clean = plan_of(head);
-  const auto noisy = plan_of(head + "[sweep.noise]\nsnr_db = 10\nseed = 3\n");
+  const auto clean = read_plan(head);
+  const auto noisy = read_plan(head + "[sweep.noise]\nsnr_db = 10\nseed = 3\n");
   const auto a = sweep::run_case(clean, 0), b = sweep::run_case(noisy, 0);
   const auto b1 = sweep::run_case(noisy, 1), again = sweep::run_case(noisy, 0);
   ASSERT_TRUE(a.ok && b.ok && b1.ok) << a.message << b.message;
@@ -147,13 +145,14 @@ signals = ["shaft.acceleration.x"]
   EXPECT_NEAR(10.0 * std::log10(signal_power / noise_power), 10.0, 0.6);
   EXPECT_NE(b.signals[0], b1.signals[0]);  // own noise per case (same clean signal)
   EXPECT_EQ(b.signals[0], again.signals[0]);
-  EXPECT_THROW(plan_of(head + "[sweep.noise]\nsnr_db = 10\nband_limit = \"20 kHz\"\n"), InputError);
+  EXPECT_THROW(read_plan(head + "[sweep.noise]\nsnr_db = 10\nband_limit = \"20 kHz\"\n"),
+               InputError);
 }
 
 TEST(SweepCase, DivergingCaseFailsWithItsMessage) {
   // tests/app/data/runaway.toml: a roller bearing carries no axial load, so a 50 N axial force
   // makes the shaft leave; without it the shaft stays put.
-  const auto plan = plan_of("[sweep]\nbase = \"" + kSource + R"(/tests/app/data/runaway.toml"
+  const auto plan = read_plan("[sweep]\nbase = \"" + kSource + R"(/tests/app/data/runaway.toml"
 combination = "zip"
 [[sweep.axis]]
 key = "load[0].z"

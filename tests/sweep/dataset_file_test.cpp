@@ -12,17 +12,19 @@
 
 #include "raceway/core/error.hpp"
 #include "raceway/sweep/executor.hpp"
+#include "support/same_bits.hpp"
 #include "support/scratch_directory.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::test {
 namespace {
 
-const std::string kSource = RACEWAY_SOURCE_DIR;
+const std::string kSourceTree = RACEWAY_SOURCE_DIR;
 
 // Six short thesis cases (0.03 s each), three of which diverge: the shaft is
 // released at 100 km/s and leaves its bearings (the runaway limit).
 std::string sweep_text() {
-  return "[sweep]\nbase = \"" + kSource + R"(/examples/thesis_2dof.toml"
+  return "[sweep]\nbase = \"" + kSourceTree + R"(/examples/thesis_2dof.toml"
 [[sweep.axis]]
 key = "simulation.duration"
 values = ["0.03 s"]
@@ -45,10 +47,6 @@ bearing = "front"
 [sweep.record]
 signals = ["shaft.y"]
 )";
-}
-
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
 sweep::SweepOptions options(int jobs) {

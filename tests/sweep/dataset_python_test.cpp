@@ -5,6 +5,7 @@
 // include/raceway/sweep/dataset_file.hpp: a 4 speeds × 3 Z grid (Z zipped on both bearings),
 // a non-numeric parameter (TOML text), a label, two outputs, one failed case, one signal.
 // Skipped when the interpreter lacks h5py (or matplotlib, for the plots).
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <sys/wait.h>
@@ -21,7 +22,10 @@
 #include <vector>
 
 #include "../support/png_header.hpp"
+#include "support/constants.hpp"
 #include "support/scratch_directory.hpp"
+#include "support/shell_command.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::test {
 namespace {
@@ -29,12 +33,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kPython = "/usr/bin/python3";
-
-std::string quoted(const std::string& text) {
-  std::string q(1, '\'');
-  q.append(text).push_back('\'');
-  return q;
-}
 
 bool python_imports(const std::string& modules) {
   const std::string command =
@@ -110,7 +108,7 @@ void texts(hid_t parent, const std::string& name, const std::vector<std::string>
 
 constexpr std::size_t kSpeeds = 4, kZ = 3, kCases = kSpeeds * kZ, kSamples = 256;
 constexpr std::size_t kFailed = 5;
-constexpr double kPi = 3.14159265358979323846;
+using ::raceway::test::constants::kPi;
 
 double speed_of(std::size_t i) {
   return 1000.0 + 1000.0 * double(i % kSpeeds);  // rpm, as a sweep file writes it
@@ -143,9 +141,9 @@ void write_synthetic_dataset(const std::string& path) {
     z[i] = z_of(i);
     p2p[i] = p2p_of(i);
     rms[i] = i == kFailed ? std::numeric_limits<double>::quiet_NaN() : 0.3 * p2p[i];
-    // Built by append: GCC 12's -Wrestrict misfires on "Z" + std::string.
-    label[i] = "Z";
-    label[i] += std::to_string(int(z[i]));
+    // fmt rather than std::string's operator+ or assignment from a literal: GCC 12's -Wrestrict
+    // misfires on those once inlined (here, or with other tests in a unity batch).
+    label[i] = fmt::format("Z{}", int(z[i]));
     defect[i] = "[ { type = 'pit', surface = 'outer_race', width = '1 mm' } ]";
     case_text[i] = "# case " + std::to_string(i) + "\n";
   }
@@ -254,7 +252,7 @@ print(json.dumps({
   ASSERT_EQ(j.at("speed").size(), kCases);
   for (std::size_t i = 0; i < kCases; ++i) {
     EXPECT_EQ(j.at("speed")[i].get<double>(), speed_of(i));  // exact: float64 round trip
-    EXPECT_EQ(j.at("labels")[i], "Z" + std::to_string(int(z_of(i))));
+    EXPECT_EQ(j.at("labels")[i], fmt::format("Z{}", int(z_of(i))));
     EXPECT_EQ(j.at("status")[i], i == kFailed ? 2 : 1);
     if (i == kFailed) {
       EXPECT_TRUE(j.at("p2p")[i].is_null());  // NaN

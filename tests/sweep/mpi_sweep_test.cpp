@@ -23,7 +23,9 @@
 #include "raceway/sweep/case_runner.hpp"
 #include "raceway/sweep/dataset_file.hpp"
 #include "raceway/sweep/sweep_spec.hpp"
+#include "support/same_bits.hpp"
 #include "support/scratch_directory.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::test {
 namespace {
@@ -51,12 +53,6 @@ std::string find_mpirun() {
 #define SKIP_WITHOUT_MPI() \
   GTEST_SKIP() << "built without MPI (cmake/mpi.cmake found no MPI): run_mpi not tested"
 #endif
-
-std::string quoted(const std::string& text) {
-  std::string q(1, '\'');
-  q.append(text).push_back('\'');
-  return q;
-}
 
 // A thesis 2-DOF case shortened to 50 ms, six cases (3 speeds × 2 preloads), four outputs and
 // one recorded signal.
@@ -119,11 +115,6 @@ ProcessResult mpirun(int ranks, const ScratchDirectory& dir, const std::string& 
       ":detect_leaks=0\" timeout 300 " +
       quoted(find_mpirun()) + " -np " + std::to_string(ranks) +
       " --oversubscribe --allow-run-as-root " + quoted(RACEWAY_CLI_PATH) + " " + args);
-}
-
-// Bit-identical doubles (NaN patterns included).
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
 void expect_same_dataset(const std::string& expected_path, const std::string& actual_path) {

@@ -13,6 +13,7 @@
 #include "raceway/core/units.hpp"
 #include "raceway/io/case_config.hpp"
 #include "support/scratch_directory.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::test {
 namespace {
