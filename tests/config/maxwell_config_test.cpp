@@ -8,6 +8,7 @@
 
 #include "raceway/config/case_config.hpp"
 #include "raceway/core/error.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::config {
 namespace {

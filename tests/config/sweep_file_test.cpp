@@ -12,6 +12,7 @@
 #include "raceway/core/units.hpp"
 #include "raceway/sweep/sweep_plan.hpp"
 #include "support/scratch_directory.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::test {
 namespace {
