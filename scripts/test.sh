@@ -5,10 +5,9 @@
 #                  benchmarks: what users run;
 #   2. sanitizers  (build-asan): AddressSanitizer + UndefinedBehaviorSanitizer at -O1 with debug
 #                  information; the benchmarks are built too, so they cannot rot.
-# Fails as soon as either pass fails. The build is a unity build through ccache when ccache is
-# installed (cmake/build_speed.cmake), with Ninja when it is installed; CCACHE_DISABLE=1 builds
-# everything from scratch. On the 2-core CI machine a fresh clone takes about 12 min without a
-# warm cache (docs/building.md has the figures).
+# Fails as soon as either pass fails. Unity builds, with Ninja when installed, through ccache when
+# installed (cmake/build_speed.cmake: a fresh clone in another directory hits the cache of earlier
+# runs); CCACHE_DISABLE=1 compiles everything. Times on the 2-core CI machine: docs/building.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
