@@ -382,25 +382,24 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
   // absent, statics): w = Δ, no force, ż = 0.
   for (size_t i = 0; i < system.maxwells.size(); ++i) {
     const MaxwellElement& e = system.maxwells[i];
-    Vec5 on_b{};
-    if (z != nullptr) {
-      Vec5 delta{}, delta_v{};
-      relative_motion(system, e.body_a, e.position_a, e.body_b, e.position_b, motion_time, q, v,
-                      delta, delta_v, include_time_loads);
-      for (int k = 0; k < kDofCount; ++k) {
-        const int index = e.state_index[k];
-        if (index < 0) continue;
-        const double f = e.stiffness[k] * (delta[k] - z[index]);
-        on_b[k] = f;
-        data.first_order_rate[static_cast<size_t>(index)] = f / e.damping[k];
-      }
-    } else {
+    Vec5& on_b = data.maxwell_force[i];
+    on_b = {};
+    if (z == nullptr) {
       for (int k = 0; k < kDofCount; ++k) {
         if (e.state_index[k] >= 0)
           data.first_order_rate[static_cast<size_t>(e.state_index[k])] = 0.0;
       }
+      continue;
     }
-    data.maxwell_force[i] = on_b;
+    Vec5 delta{}, delta_v{};
+    relative_motion(system, e.body_a, e.position_a, e.body_b, e.position_b, motion_time, q, v,
+                    delta, delta_v, include_time_loads);
+    for (int k = 0; k < kDofCount; ++k) {
+      const int index = e.state_index[k];
+      if (index < 0) continue;
+      on_b[k] = e.stiffness[k] * (delta[k] - z[index]);
+      data.first_order_rate[static_cast<size_t>(index)] = on_b[k] / e.damping[k];
+    }
     const Vec5 on_a = {-on_b[0], -on_b[1], -on_b[2], -on_b[3], -on_b[4]};
     add_point_force(system.bodies[e.body_a], e.position_a, on_a, data.force);
     add_point_force(system.bodies[e.body_b], e.position_b, on_b, data.force);

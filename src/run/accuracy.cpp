@@ -6,17 +6,18 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "raceway/run/run_case.hpp"
 #include "raceway/signal/peaks.hpp"
 #include "raceway/signal/spectrum.hpp"
+#include "raceway/signal/statistics.hpp"
 
 namespace raceway::run {
 
 std::vector<std::size_t> displacement_channels(const std::vector<io::Channel>& channels) {
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < channels.size(); ++i) {
-    // Descriptions written by make_recorder (run_case.cpp) for body displacements.
     const std::string& d = channels[i].description;
-    if (d == "absolute displacement" || d == "displacement relative to the base") out.push_back(i);
+    if (d == kAbsoluteDisplacement || d == kRelativeDisplacement) out.push_back(i);
   }
   return out;
 }
@@ -31,29 +32,38 @@ void SecondHalf::add(double t, std::span<const double> row) {
 
 namespace {
 
+void check_comparable(const SecondHalf& run, const SecondHalf& reference) {
+  if (run.columns() != reference.columns()) {
+    throw std::invalid_argument("accuracy comparison: the runs record different channels");
+  }
+  for (std::size_t k = 0; k < run.columns().size(); ++k) {
+    if (run.values()[k].size() != reference.values()[k].size()) {
+      throw std::invalid_argument("accuracy comparison: the runs have different sample counts");
+    }
+  }
+}
+
+SignalError named(const std::vector<io::Channel>& channels, std::size_t column) {
+  SignalError e;
+  e.signal = channels[column].name;
+  e.unit = channels[column].unit;
+  return e;
+}
+
 double peak_to_peak(const std::vector<double>& v) {
-  if (v.empty()) return 0.0;
-  const auto [low, high] = std::minmax_element(v.begin(), v.end());
-  return *high - *low;
+  return v.empty() ? 0.0 : signal::compute_statistics(v).peak_to_peak;
 }
 
 }  // namespace
 
 std::vector<SignalError> compare(const std::vector<io::Channel>& channels, const SecondHalf& run,
                                  const SecondHalf& reference) {
-  if (run.columns() != reference.columns()) {
-    throw std::invalid_argument("accuracy comparison: the runs record different channels");
-  }
+  check_comparable(run, reference);
   std::vector<SignalError> out;
   for (std::size_t k = 0; k < run.columns().size(); ++k) {
     const auto& a = run.values()[k];
     const auto& b = reference.values()[k];
-    if (a.size() != b.size()) {
-      throw std::invalid_argument("accuracy comparison: the runs have different sample counts");
-    }
-    SignalError e;
-    e.signal = channels[run.columns()[k]].name;
-    e.unit = channels[run.columns()[k]].unit;
+    SignalError e = named(channels, run.columns()[k]);
     e.peak_to_peak = peak_to_peak(b);
     for (std::size_t i = 0; i < a.size(); ++i) {
       e.max_difference = std::max(e.max_difference, std::abs(a[i] - b[i]));
@@ -69,38 +79,36 @@ std::vector<SignalError> compare(const std::vector<io::Channel>& channels, const
 std::vector<SignalError> compare_statistics(const std::vector<io::Channel>& channels,
                                             const SecondHalf& run, const SecondHalf& reference,
                                             double sample_rate) {
-  std::vector<SignalError> out = compare(channels, run, reference);  // checks the shapes
-  for (std::size_t k = 0; k < out.size(); ++k) {
+  check_comparable(run, reference);
+  std::vector<SignalError> out;
+  for (std::size_t k = 0; k < run.columns().size(); ++k) {
     const auto& a = run.values()[k];
     const auto& b = reference.values()[k];
-    SignalError& e = out[k];
-    const auto rms = [](const std::vector<double>& v) {
-      double mean = 0.0, square = 0.0;
-      for (double x : v) mean += x;
-      mean /= static_cast<double>(std::max<std::size_t>(v.size(), 1));
-      for (double x : v) square += (x - mean) * (x - mean);
-      return std::sqrt(square / static_cast<double>(std::max<std::size_t>(v.size(), 1)));
-    };
-    const double rms_a = rms(a), rms_b = rms(b);
-    e.max_difference = std::abs(rms_a - rms_b);
-    e.relative = rms_b > 0.0 ? e.max_difference / rms_b : 0.0;
-    if (b.size() < 8 || rms_b == 0.0) continue;
-    const signal::Spectrum sa = signal::amplitude_spectrum(a, sample_rate);
-    const signal::Spectrum sb = signal::amplitude_spectrum(b, sample_rate);
+    SignalError& e = out.emplace_back(named(channels, run.columns()[k]));
+    if (b.empty()) continue;
+    const signal::SignalStatistics sa = signal::compute_statistics(a);
+    const signal::SignalStatistics sb = signal::compute_statistics(b);
+    e.peak_to_peak = sb.peak_to_peak;
+    // RMS about the mean: the population standard deviation.
+    e.max_difference = std::abs(sa.standard_deviation - sb.standard_deviation);
+    e.relative = sb.standard_deviation > 0.0 ? e.max_difference / sb.standard_deviation : 0.0;
+    if (b.size() < 8 || sb.standard_deviation == 0.0) continue;
+    const signal::Spectrum spectrum_a = signal::amplitude_spectrum(a, sample_rate);
+    const signal::Spectrum spectrum_b = signal::amplitude_spectrum(b, sample_rate);
     signal::PeakOptions options;
     options.max_peaks = 3;
-    options.min_frequency = 2.0 * sb.resolution;  // past the DC leakage
-    const std::vector<signal::Peak> peaks = signal::find_peaks(sb, options);
+    options.min_frequency = 2.0 * spectrum_b.resolution;  // past the DC leakage
+    const std::vector<signal::Peak> peaks = signal::find_peaks(spectrum_b, options);
     for (const signal::Peak& p : peaks) {
       // Lines at the noise floor of a one-tone signal say nothing: only lines of at least 1 % of
       // the strongest count.
-      if (p.amplitude < 0.01 * peaks.front().amplitude) continue;
-      const std::size_t bin = p.bin;
+      if (!(p.amplitude > 0.0) || p.amplitude < 0.01 * peaks.front().amplitude) continue;
       double best = 0.0;
-      for (std::size_t j = bin > 0 ? bin - 1 : 0; j <= std::min(bin + 1, sa.value.size() - 1); ++j)
-        best = std::max(best, sa.value[j]);
-      if (p.amplitude > 0.0)
-        e.relative = std::max(e.relative, std::abs(best - p.amplitude) / p.amplitude);
+      const std::size_t last = std::min(p.bin + 1, spectrum_a.value.size() - 1);
+      for (std::size_t j = p.bin > 0 ? p.bin - 1 : 0; j <= last; ++j) {
+        best = std::max(best, spectrum_a.value[j]);
+      }
+      e.relative = std::max(e.relative, std::abs(best - p.amplitude) / p.amplitude);
     }
   }
   return out;

@@ -47,12 +47,12 @@ Recorder make_recorder(const model::System& system) {
     if (body.kind != model::BodyKind::rigid) continue;
     for (int k = 0; k < model::kDofCount; ++k) {
       if (body.state_index[k] < 0) continue;
-      r.add(body.name + "." + kDofNames[k], displacement_unit(k), "absolute displacement");
+      r.add(body.name + "." + kDofNames[k], displacement_unit(k), kAbsoluteDisplacement);
       r.add(body.name + ".velocity." + kDofNames[k], velocity_unit(k), "absolute velocity");
       r.add(body.name + ".acceleration." + kDofNames[k], acceleration_unit(k),
             "absolute acceleration");
       if (excited && k == system.excitation_axis) {
-        r.add(body.name + ".relative." + kDofNames[k], "m", "displacement relative to the base");
+        r.add(body.name + ".relative." + kDofNames[k], "m", kRelativeDisplacement);
       }
     }
     if (body.speed_profile >= 0) {

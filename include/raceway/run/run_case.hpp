@@ -19,6 +19,10 @@
 
 namespace raceway::run {
 
+/// Descriptions of the body displacement channels (accuracy checks select them by these).
+inline constexpr const char* kAbsoluteDisplacement = "absolute displacement";
+inline constexpr const char* kRelativeDisplacement = "displacement relative to the base";
+
 /// What each recorded column is computed from; fill_row() fills one row. Channels and their
 /// order are documented in docs/results.md.
 struct Recorder {
