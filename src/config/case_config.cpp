@@ -355,6 +355,10 @@ void read_maxwell_connector(TableReader& t, const BodyIndex& bodies, model::Syst
       t, t.optional_string("name").value_or(fmt::format("maxwell_{}", system.maxwells.size() + 1)));
   read_between(t, bodies, e.body_a, e.body_b, e.position_a, e.position_b);
   const std::vector<int> dofs = read_dofs(t, "dofs", true);
+  if (dofs.empty()) {
+    t.fail("dofs", "a maxwell element along no DOF does nothing",
+           std::string("a non-empty list of ") + kDofChoices);
+  }
   const double k = positive(t, "stiffness", Dimension::stiffness);
   const double c = positive(t, "damping", Dimension::damping);
   for (int dof : dofs) {

@@ -48,5 +48,18 @@ TEST(MaxwellConfig, MissingDampingNamesTheKey) {
   }
 }
 
+TEST(MaxwellConfig, NoDofIsRejectedNotIgnored) {
+  std::string text = mount_text();
+  const std::size_t arm = text.find("type = \"maxwell\"");
+  text.replace(text.find("dofs = [\"z\"]", arm), 12, "dofs = []");
+  try {
+    read_case_text(text, "mount.toml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "connector[1].dofs");
+    EXPECT_NE(e.problem().find("does nothing"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace raceway::config
