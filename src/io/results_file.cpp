@@ -22,6 +22,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <chrono>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
@@ -44,6 +45,9 @@ constexpr unsigned kDeflateLevel = 1;
 // output; the low mantissa bytes of a computed signal are close to random, so deflate finds
 // little. /time (regular values) is always compressed. Flip this to trade speed for ~20 %.
 constexpr bool kCompressSignals = false;
+// A killed run loses at most the rows written since the last flush: this much wall time, or one
+// chunk when a chunk takes longer.
+constexpr std::chrono::milliseconds kFlushInterval{1000};
 // %.17g: enough digits that every double reads back bit-identical. Longest output is
 // "-1.2345678901234567e-308" (24 characters); 32 leaves room.
 constexpr int kDoubleDigits = 17;
@@ -517,10 +521,16 @@ class Hdf5Sink final : public Sink {
     for (std::size_t c = 0; c < datasets_.size(); ++c) {
       write_block(datasets_[c].get(), value_buffer_.data() + c * chunk_rows_, signal_names_[c]);
     }
-    // Leaves the file consistent on disk after every chunk: a killed run can still be opened.
-    check_.status(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "cannot flush");
     written_ += buffered_;
     buffered_ = 0;
+    // Leaves the file consistent on disk, so that a killed run can still be opened: at most
+    // once per kFlushInterval of wall time (an H5Fflush costs ~1.6 ms, 8 % of a 10 s thesis run
+    // when done per 4096-row chunk); close() flushes whatever is left.
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_flush_ >= kFlushInterval) {
+      check_.status(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "cannot flush");
+      last_flush_ = now;
+    }
   }
 
   Hdf5Checker check_;
@@ -529,6 +539,7 @@ class Hdf5Sink final : public Sink {
   std::vector<double> value_buffer_;       // dim channels x chunk_rows, channel-major
   std::size_t buffered_ = 0;               // rows in the buffers
   hsize_t written_ = 0;                    // rows in the file
+  std::chrono::steady_clock::time_point last_flush_ = std::chrono::steady_clock::now();
   std::vector<std::string> signal_names_;  // "/signals/<name>", for messages
   Hdf5Handle file_;
   Hdf5Handle time_;

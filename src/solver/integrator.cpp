@@ -16,6 +16,15 @@
 namespace raceway::solver {
 namespace {
 
+// Degree of ARKODE's Hermite dense output at the output times. ARKODE (6.4) picks degree
+// order − 1 = 4 for Dormand–Prince, and a degree-4 Hermite interpolant costs one extra
+// right-hand side per *output sample* (not per step): 200 k extra rhs for 10 s at 20 kHz, a
+// fifth of the whole run. The cubic one uses only the step's end values and slopes; measured on
+// the thesis case (bench/README.md) it changes the error against the tight reference by < 0.005
+// percentage points at every vibration tolerance tried (the output spacing is a fraction of a
+// step, and the states are not interpolated back into the integration).
+constexpr int kOutputInterpolantDegree = 3;
+
 // Running peak-to-peak of every state over a trailing window of output samples: the current
 // block and the last kHistory complete ones (fixed storage, no allocation after construction).
 class RunningAmplitude {
@@ -311,6 +320,7 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
                        : ARKStepSVtolerances(memory, options.relative_tolerance, tolerance.get());
     }
     if (flag == 0) flag = ARKStepSetMaxNumSteps(memory, options.max_steps);
+    if (flag == 0) flag = ARKStepSetInterpolantDegree(memory, kOutputInterpolantDegree);
   } else {
     memory = ERKStepCreate(rhs_callback, t0, y.get(), *context);
     flag = ERKStepSetUserData(memory, &problem);
@@ -327,6 +337,7 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
       flag = ERKStepSetTableNum(memory, table);
     }
     if (flag == 0) flag = ERKStepSetMaxNumSteps(memory, options.max_steps);
+    if (flag == 0) flag = ERKStepSetInterpolantDegree(memory, kOutputInterpolantDegree);
   }
   if (memory == nullptr) {
     outcome.message = "SUNDIALS: cannot create the integrator";
