@@ -18,11 +18,11 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <chrono>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
@@ -535,10 +535,10 @@ class Hdf5Sink final : public Sink {
 
   Hdf5Checker check_;
   std::size_t chunk_rows_;
-  std::vector<double> time_buffer_;        // dim chunk_rows
-  std::vector<double> value_buffer_;       // dim channels x chunk_rows, channel-major
-  std::size_t buffered_ = 0;               // rows in the buffers
-  hsize_t written_ = 0;                    // rows in the file
+  std::vector<double> time_buffer_;   // dim chunk_rows
+  std::vector<double> value_buffer_;  // dim channels x chunk_rows, channel-major
+  std::size_t buffered_ = 0;          // rows in the buffers
+  hsize_t written_ = 0;               // rows in the file
   std::chrono::steady_clock::time_point last_flush_ = std::chrono::steady_clock::now();
   std::vector<std::string> signal_names_;  // "/signals/<name>", for messages
   Hdf5Handle file_;

@@ -22,7 +22,10 @@ namespace {
 // fifth of the whole run. The cubic one uses only the step's end values and slopes; measured on
 // the thesis case (bench/README.md) it changes the error against the tight reference by < 0.005
 // percentage points at every vibration tolerance tried (the output spacing is a fraction of a
-// step, and the states are not interpolated back into the integration).
+// step, and the states are not interpolated back into the integration). Explicit methods only:
+// an implicit method's steps span many output samples on a stiff case, where the cubic loses
+// accuracy (7.7e-5 relative in Integrator.ImplicitMethodsReachTheSameState), and it makes
+// fewer steps per output, so ARKStep keeps ARKODE's default.
 constexpr int kOutputInterpolantDegree = 3;
 
 // Running peak-to-peak of every state over a trailing window of output samples: the current
@@ -125,6 +128,51 @@ int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
 
 void error_handler(int, const char* module, const char* function, char* message, void* user) {
   static_cast<Problem*>(user)->last_error = fmt::format("{} {}: {}", module, function, message);
+}
+
+// Vector operations for the short state vectors of these models (2n + m ≲ 100). SUNDIALS'
+// serial N_VLinearCombination, the operation that forms every Runge–Kutta stage and the step's
+// solution, measured 1300 instructions per call on the thesis case's 10 states (17 % of the
+// whole run, callgrind); one pass over the elements, summing the stages per element, costs a
+// tenth. Element-wise order makes it safe when z is one of the X_i (ARKODE does that).
+constexpr int kMaxShortCombination = 32;
+
+int short_linear_combination(int count, sunrealtype* c, N_Vector* x, N_Vector z) {
+  const sunindextype size = NV_LENGTH_S(z);
+  double* out = NV_DATA_S(z);
+  if (count < 1 || count > kMaxShortCombination) {
+    if (count < 1) return -1;
+    // More stages than any ARKODE table has; plain passes, summing into a fresh copy of X_0.
+    std::vector<double> sum(static_cast<std::size_t>(size), 0.0);
+    for (int i = 0; i < count; ++i) {
+      const double* xi = NV_DATA_S(x[i]);
+      for (sunindextype j = 0; j < size; ++j) sum[static_cast<std::size_t>(j)] += c[i] * xi[j];
+    }
+    std::copy(sum.begin(), sum.end(), out);
+    return 0;
+  }
+  const double* rows[kMaxShortCombination];
+  for (int i = 0; i < count; ++i) rows[i] = NV_DATA_S(x[i]);
+  for (sunindextype j = 0; j < size; ++j) {
+    double sum = c[0] * rows[0][j];
+    for (int i = 1; i < count; ++i) sum += c[i] * rows[i][j];
+    out[j] = sum;
+  }
+  return 0;
+}
+
+// z = a x + b y, element-wise (aliasing of z with x or y is safe).
+void short_linear_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+  const sunindextype size = NV_LENGTH_S(z);
+  const double* xd = NV_DATA_S(x);
+  const double* yd = NV_DATA_S(y);
+  double* zd = NV_DATA_S(z);
+  for (sunindextype j = 0; j < size; ++j) zd[j] = a * xd[j] + b * yd[j];
+}
+
+void install_short_vector_operations(N_Vector v) {
+  v->ops->nvlinearcombination = short_linear_combination;
+  v->ops->nvlinearsum = short_linear_sum;
 }
 
 // RAII owners of the SUNDIALS objects.
@@ -254,6 +302,18 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
   }
   std::unique_ptr<_generic_N_Vector, VectorDeleter> y(N_VNew_Serial(size, *context));
   std::unique_ptr<_generic_N_Vector, VectorDeleter> tolerance(N_VNew_Serial(size, *context));
+  // Fused vector operations (one pass for a linear combination of the stages instead of one
+  // N_VLinearSum per stage; off by default in SUNDIALS' serial vector), and for the explicit
+  // method the two that every stage calls replaced by short-vector versions; the integrators'
+  // clones inherit both. The implicit methods keep SUNDIALS' own: their cost is the Newton
+  // solve, and ARKStep's DIRK end state in Integrator.ImplicitMethodsReachTheSameState moved
+  // by 7.7e-5 relative when only the rounding of a*x + b*y changed (not understood yet; the
+  // explicit runs agree with the tight references as before).
+  if (N_VEnableFusedOps_Serial(y.get(), SUNTRUE) != 0) {
+    outcome.message = "SUNDIALS: cannot enable fused vector operations";
+    return outcome;
+  }
+  if (options.method == Method::arkode_explicit) install_short_vector_operations(y.get());
   double* y_data = N_VGetArrayPointer(y.get());
   double* tol_data = N_VGetArrayPointer(tolerance.get());
   const int n = system.dof_count;
@@ -320,7 +380,6 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
                        : ARKStepSVtolerances(memory, options.relative_tolerance, tolerance.get());
     }
     if (flag == 0) flag = ARKStepSetMaxNumSteps(memory, options.max_steps);
-    if (flag == 0) flag = ARKStepSetInterpolantDegree(memory, kOutputInterpolantDegree);
   } else {
     memory = ERKStepCreate(rhs_callback, t0, y.get(), *context);
     flag = ERKStepSetUserData(memory, &problem);

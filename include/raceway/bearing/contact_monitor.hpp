@@ -5,7 +5,7 @@
 // Bearing results over time (docs/results.md, "bearing channels"): the peak Hertz pressure at
 // the inner and outer race contacts over all elements, and the load zone. Coefficients are
 // precomputed per bearing so that a sample costs one table evaluation and one cbrt per loaded
-// ball, one sqrt per race for rollers, and a 120-point scan for the load zone.
+// ball, one sqrt per race for rollers, and a closed form (or a 120-point scan) for the load zone.
 //
 // Balls: p_max = 3Q/(2πab) with a = a* X^{1/3}, b = b* X^{1/3}, X = 3Qη/(2Σρ) (contact/
 // hertz_point.hpp), i.e. p_max = C(α) Q^{1/3}, C = 3/(2π a* b*) (2Σρ/(3η))^{2/3}, at each
@@ -20,10 +20,13 @@
 // be loaded by the current ring displacement (no surface deviations) — for one contiguous zone
 // the classical 2ψ_l (Harris & Kotzalas ch. 7; Stribeck's ±90° = π for a radially loaded
 // bearing without clearance), 2π when all azimuths are loaded, 0 when none. Same definition as
-// bearing::load_zone_half_angle (`raceway static`'s load_zone_half_angle, times 2): a 120-point
-// scan (3°) with the edges refined by bisection to < 1e-12 rad; a zone narrower than 3° between
-// two scan points is found around the most deflected element (an arc narrower than 3° that
-// contains no element and is not the only one is missed; `raceway static` scans 0.1°).
+// bearing::load_zone_half_angle (`raceway static`'s load_zone_half_angle, times 2). In closed
+// form where it provably applies (contact_monitor.cpp: always for rollers; for balls whenever
+// the second harmonic of the margin is small, i.e. the ring displacements are small next to the
+// groove-centre distance), ~10x cheaper than the scan it replaces; otherwise a 120-point scan
+// (3°) with the edges refined by bisection to < 1e-12 rad, where a zone narrower than 3°
+// between two scan points is found around the most deflected element (an arc narrower than 3°
+// that contains no element and is not the only one is missed; `raceway static` scans 0.1°).
 #pragma once
 
 #include <algorithm>
@@ -75,11 +78,33 @@ class ContactMonitor {
     return {roller_[0] * std::sqrt(q_max), roller_[1] * std::sqrt(q_max)};
   }
 
-  /// Load zone [rad] at the local ring displacement u (definition above). `seed` [rad] is the
-  /// azimuth of the most deflected element: a zone narrower than the scan step that lies between
-  /// two scan points is found around it.
+  /// Load zone [rad] at the local ring displacement u (definition above). In closed form where
+  /// the zone's edges are provably the only two roots (closed_form_zone below: every radially
+  /// loaded or preloaded bearing in practice); otherwise by load_zone_by_scan, to which `seed` is
+  /// passed.
   double load_zone(const Vector5& u, double seed) const {
     const Predicate test = predicate(u);
+    double measure = 0.0;
+    if (closed_form_zone(test, measure)) return measure;
+    return scan_zone(test, seed);
+  }
+
+  /// The load zone by a 120-point scan with the edges refined (the reference the closed form is
+  /// tested against). `seed` [rad] is the azimuth of the most deflected element: a zone narrower
+  /// than the scan step that lies between two scan points is found around it.
+  double load_zone_by_scan(const Vector5& u, double seed) const {
+    return scan_zone(predicate(u), seed);
+  }
+
+  /// The closed form alone: false (measure untouched) where it does not apply.
+  bool closed_form_load_zone(const Vector5& u, double& measure) const {
+    return closed_form_zone(predicate(u), measure);
+  }
+
+ private:
+  struct Predicate;
+
+  double scan_zone(const Predicate& test, double seed) const {
     std::array<unsigned char, kScan> loaded;
     int count = 0;
     for (int m = 0; m < kScan; ++m) {  // branch-free, vectorised
@@ -106,10 +131,11 @@ class ContactMonitor {
     return measure + step * (count - falls);
   }
 
- private:
   static double coefficient(const contact::PointContact& c);
 
-  struct Predicate;
+  // The load zone without a scan, when it can be proven exact; false otherwise
+  // (contact_monitor.cpp).
+  bool closed_form_zone(const Predicate& test, double& measure) const;
 
   // Offset from ψ_m of the edge in scan interval [ψ_m, ψ_m + step] (state `here` at ψ_m): by
   // bisection to a bracket of step/2^13 (the lower end moves by halving steps h_i = step/2^i,
