@@ -140,6 +140,27 @@ double optional_non_negative(TableReader& t, std::string_view key, Dimension d) 
   return v;
 }
 
+// [output]: the channel selection is checked against the channels in run::CaseRun (config sits
+// below run, where the channel names are made); here only its form.
+void read_output(TableReader& t, OutputSettings& output) {
+  if (auto signals = t.optional_string_list("signals")) {
+    output.signals_location = t.location("signals");
+    if (signals->empty()) {
+      t.fail("signals", "an empty selection records nothing",
+             "channel names or glob patterns, e.g. [\"shaft.*\", \"front.force.z\"]; leave "
+             "the key out to record every channel");
+    }
+    for (const std::string& pattern : *signals) {
+      if (pattern.empty()) t.fail("signals", "an empty pattern", "a channel name or glob pattern");
+    }
+    output.signals = std::move(*signals);
+  }
+  output.storage.float32 =
+      t.optional_choice("precision", {"float64", "float32"}).value_or("float64") == "float32";
+  output.storage.compress = t.boolean_or("compression", false);
+  t.finish();
+}
+
 void read_simulation(TableReader& root, SimulationSettings& s, const CaseOverrides& overrides) {
   auto table = root.table("simulation");
   if (!table) {
@@ -586,6 +607,7 @@ Case read_case_text(const std::string& text, const std::string& origin,
     system.excited = true;
     result.excitation_input = std::move(spec.input);
   }
+  if (auto output = root.table("output")) read_output(*output, result.output);
   root.finish();
 
   try {
@@ -938,6 +960,16 @@ std::string resolved_config(const Case& c) {
   // A Case built in code has no excitation table to write back: only its description.
   const bool excitation_known = s.excited && !c.excitation_input.type.empty();
   if (excitation_known) root.insert("excitation", excitation_table(c.excitation_input));
+  {
+    toml::table output{{"precision", c.output.storage.float32 ? "float32" : "float64"},
+                       {"compression", c.output.storage.compress}};
+    if (!c.output.signals.empty()) {
+      toml::array signals;
+      for (const std::string& pattern : c.output.signals) signals.push_back(pattern);
+      output.insert("signals", std::move(signals));
+    }
+    root.insert("output", std::move(output));
+  }
 
   std::ostringstream out;
   out << "# Resolved by raceway from " << c.path << "\n"

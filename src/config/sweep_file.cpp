@@ -1,6 +1,7 @@
 #include "raceway/config/sweep_file.hpp"
 
 #include <fmt/core.h>
+#include <fnmatch.h>
 
 #include <algorithm>
 #include <charconv>
@@ -798,12 +799,27 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
     if (!signals || signals->empty()) {
       record->fail("signals", "no signals", "signals = [recorded channel names]");
     }
-    std::set<std::string> seen;
+    // Names or glob patterns, as [output] signals of a case (docs/case_file.md "Output"); a
+    // channel matched twice is recorded once, a pattern that matches nothing is an error.
+    std::set<std::string> seen, written;
     for (std::size_t k = 0; k < signals->size(); ++k) {
-      const std::string& name = (*signals)[k];
-      check_signal(*record, "signals", name);
-      if (!seen.insert(name).second) record->fail("signals", "\"" + name + "\" twice");
-      plan.record.push_back({name, channel_unit(name)});
+      const std::string& pattern = (*signals)[k];
+      if (!written.insert(pattern).second) record->fail("signals", "\"" + pattern + "\" twice");
+      if (pattern.find_first_of("*?[") == std::string::npos) {
+        check_signal(*record, "signals", pattern);
+        if (seen.insert(pattern).second) plan.record.push_back({pattern, channel_unit(pattern)});
+        continue;
+      }
+      bool matched = false;
+      for (const auto& ch : channels) {
+        if (fnmatch(pattern.c_str(), ch.name.c_str(), 0) != 0) continue;
+        matched = true;
+        if (seen.insert(ch.name).second) plan.record.push_back({ch.name, ch.unit});
+      }
+      if (!matched) {
+        record->fail("signals", "\"" + pattern + "\" matches no channel of the base case",
+                     "a recorded channel name or glob pattern (*, ?, [...]; docs/results.md)");
+      }
     }
     record->finish();
   }

@@ -374,11 +374,13 @@ class Hdf5Sink final : public Sink {
  public:
   Hdf5Sink(const std::string& path, const std::string& partial_path,
            const std::vector<Channel>& channels, const RunMetadata& metadata,
-           std::size_t chunk_rows)
+           std::size_t chunk_rows, SignalStorage storage)
       : check_(partial_path, Hdf5Checker::Mode::writing),
         chunk_rows_(chunk_rows),
+        float32_(storage.float32),
         time_buffer_(chunk_rows),
-        value_buffer_(channels.size() * chunk_rows) {
+        value_buffer_(channels.size() * chunk_rows),
+        float_buffer_(storage.float32 ? chunk_rows : 0) {
     const QuietHdf5Errors quiet;
     const hid_t file_id = H5Fcreate(partial_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (file_id < 0) {
@@ -400,7 +402,8 @@ class Hdf5Sink final : public Sink {
     // Every dataset: 1-D float64, extendible, chunked; compressed where it pays.
     const std::string layout = "cannot set up dataset layout";
     Hdf5Handle time_creation = dataset_creation(deflate_available());
-    Hdf5Handle signal_creation = dataset_creation(kCompressSignals && deflate_available());
+    Hdf5Handle signal_creation =
+        dataset_creation((kCompressSignals || storage.compress) && deflate_available());
     const hsize_t initial_dims[1] = {0};
     const hsize_t max_dims[1] = {H5S_UNLIMITED};
     Hdf5Handle space = check_.handle(H5Screate_simple(1, initial_dims, max_dims), H5Sclose, layout);
@@ -426,7 +429,8 @@ class Hdf5Sink final : public Sink {
     for (const Channel& channel : channels) {
       signal_names_.push_back("/signals/" + channel.name);
       datasets_.push_back(create_dataset(signals_.get(), channel.name, signal_names_.back(),
-                                         link_creation.get(), space.get(), signal_creation.get()));
+                                         link_creation.get(), space.get(), signal_creation.get(),
+                                         float32_ ? H5T_IEEE_F32LE : H5T_IEEE_F64LE));
       write_text_attribute(check_, datasets_.back().get(), "unit", channel.unit);
       write_text_attribute(check_, datasets_.back().get(), "description", channel.description);
     }
@@ -491,14 +495,17 @@ class Hdf5Sink final : public Sink {
   }
 
   Hdf5Handle create_dataset(hid_t parent, const std::string& name, const std::string& full_name,
-                            hid_t link_creation, hid_t space, hid_t creation) const {
-    return check_.handle(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space, link_creation,
-                                    creation, H5P_DEFAULT),
-                         H5Dclose, fmt::format("cannot create dataset {}", full_name));
+                            hid_t link_creation, hid_t space, hid_t creation,
+                            hid_t file_type = H5T_IEEE_F64LE) const {
+    return check_.handle(
+        H5Dcreate2(parent, name.c_str(), file_type, space, link_creation, creation, H5P_DEFAULT),
+        H5Dclose, fmt::format("cannot create dataset {}", full_name));
   }
 
-  // Extend `dataset` by the buffered rows and write them from `data` (dim buffered_).
-  void write_block(hid_t dataset, const double* data, const std::string& name) {
+  // Extend `dataset` by the buffered rows and write them from `data` (dim buffered_); float32
+  // datasets get the samples rounded to float here (IEEE: beyond ±3.4e38 they become ±inf).
+  void write_block(hid_t dataset, const double* data, const std::string& name,
+                   bool as_float = false) {
     const hsize_t start[1] = {written_};
     const hsize_t count[1] = {buffered_};
     const hsize_t new_size[1] = {written_ + buffered_};
@@ -509,6 +516,13 @@ class Hdf5Sink final : public Sink {
         H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
         what);
     Hdf5Handle memory_space = check_.handle(H5Screate_simple(1, count, nullptr), H5Sclose, what);
+    if (as_float) {
+      for (std::size_t i = 0; i < buffered_; ++i) float_buffer_[i] = static_cast<float>(data[i]);
+      check_.status(H5Dwrite(dataset, H5T_NATIVE_FLOAT, memory_space.get(), file_space.get(),
+                             H5P_DEFAULT, float_buffer_.data()),
+                    what);
+      return;
+    }
     check_.status(H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(),
                            H5P_DEFAULT, data),
                   what);
@@ -519,7 +533,8 @@ class Hdf5Sink final : public Sink {
     const QuietHdf5Errors quiet;
     write_block(time_.get(), time_buffer_.data(), "/time");
     for (std::size_t c = 0; c < datasets_.size(); ++c) {
-      write_block(datasets_[c].get(), value_buffer_.data() + c * chunk_rows_, signal_names_[c]);
+      write_block(datasets_[c].get(), value_buffer_.data() + c * chunk_rows_, signal_names_[c],
+                  float32_);
     }
     written_ += buffered_;
     buffered_ = 0;
@@ -535,8 +550,10 @@ class Hdf5Sink final : public Sink {
 
   Hdf5Checker check_;
   std::size_t chunk_rows_;
+  bool float32_;
   std::vector<double> time_buffer_;   // dim chunk_rows
   std::vector<double> value_buffer_;  // dim channels x chunk_rows, channel-major
+  std::vector<float> float_buffer_;   // dim chunk_rows when float32_
   std::size_t buffered_ = 0;          // rows in the buffers
   hsize_t written_ = 0;               // rows in the file
   std::chrono::steady_clock::time_point last_flush_ = std::chrono::steady_clock::now();
@@ -550,8 +567,9 @@ class Hdf5Sink final : public Sink {
 class CsvSink final : public Sink {
  public:
   CsvSink(const std::string& path, const std::string& partial_path,
-          const std::vector<Channel>& channels, const RunMetadata& metadata, std::size_t chunk_rows)
-      : partial_path_(partial_path), chunk_rows_(chunk_rows) {
+          const std::vector<Channel>& channels, const RunMetadata& metadata, std::size_t chunk_rows,
+          bool float32)
+      : partial_path_(partial_path), chunk_rows_(chunk_rows), float32_(float32) {
     file_.reset(std::fopen(partial_path.c_str(), "wb"));
     if (file_ == nullptr) {
       throw InputError(
@@ -601,7 +619,10 @@ class CsvSink final : public Sink {
     out = std::to_chars(out, end, time, std::chars_format::general, kDoubleDigits).ptr;
     for (const double value : values) {
       *out++ = ',';
-      out = std::to_chars(out, end, value, std::chars_format::general, kDoubleDigits).ptr;
+      // float32: the shortest text that reads back as the same float (at most 9 digits).
+      out = float32_
+                ? std::to_chars(out, end, static_cast<float>(value)).ptr
+                : std::to_chars(out, end, value, std::chars_format::general, kDoubleDigits).ptr;
     }
     *out++ = '\n';
     text_size_ = static_cast<std::size_t>(out - text_.data());
@@ -665,6 +686,7 @@ class CsvSink final : public Sink {
 
   std::string partial_path_;
   std::size_t chunk_rows_;
+  bool float32_;
   // Closed by the handle if the constructor throws after fopen (the destructor would not run).
   struct FileCloser {
     void operator()(std::FILE* file) const { std::fclose(file); }
@@ -694,7 +716,7 @@ class ResultsWriter::Impl {
 };
 
 ResultsWriter::ResultsWriter(std::string path, std::vector<Channel> channels, RunMetadata metadata,
-                             ResultsFormat format, std::size_t chunk_rows)
+                             ResultsFormat format, std::size_t chunk_rows, SignalStorage storage)
     : impl_(std::make_unique<Impl>()) {
   if (chunk_rows == 0 || chunk_rows > kMaxChunkRows) {
     throw std::invalid_argument(
@@ -718,10 +740,10 @@ ResultsWriter::ResultsWriter(std::string path, std::vector<Channel> channels, Ru
   try {
     if (format == ResultsFormat::hdf5) {
       impl_->sink = std::make_unique<Hdf5Sink>(impl_->path, impl_->partial_path, channels, metadata,
-                                               chunk_rows);
+                                               chunk_rows, storage);
     } else {
       impl_->sink = std::make_unique<CsvSink>(impl_->path, impl_->partial_path, channels, metadata,
-                                              chunk_rows);
+                                              chunk_rows, storage.float32);
     }
   } catch (const InputError&) {
     throw;  // nothing was created

@@ -1,11 +1,13 @@
 #include "raceway/run/run_case.hpp"
 
 #include <fmt/core.h>
+#include <fnmatch.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <exception>
+#include <stdexcept>
 
 #include "raceway/model/equilibrium.hpp"
 #include "raceway/model/modes.hpp"
@@ -30,8 +32,97 @@ const char* acceleration_unit(int k) {
 
 }  // namespace
 
-void Recorder::add(std::string name, std::string unit, std::string description) {
+void Recorder::add(std::string name, std::string unit, std::string description,
+                   ChannelSource source) {
   channels.push_back({std::move(name), std::move(unit), std::move(description)});
+  sources.push_back(source);
+}
+
+namespace {
+
+// What the selection needs (Recorder::needs_*) and its columns.
+void apply_selection(Recorder& r, std::vector<std::size_t> selected) {
+  std::sort(selected.begin(), selected.end());
+  selected.erase(std::unique(selected.begin(), selected.end()), selected.end());
+  if (selected.size() == r.channels.size()) selected.clear();  // everything: no gather
+  r.selected = std::move(selected);
+  r.selected_channels.clear();
+  for (std::size_t i : r.selected) r.selected_channels.push_back(r.channels[i]);
+  r.selected_row.assign(r.selected.size(), 0.0);
+  const std::size_t bearings = r.bearing_monitors.size();
+  r.needs_pressure.assign(bearings, r.selected.empty() ? 1 : 0);
+  r.needs_load_zone.assign(bearings, r.selected.empty() ? 1 : 0);
+  r.needs_forces = r.selected.empty();
+  for (std::size_t i : r.selected) {
+    if (r.sources[i] != ChannelSource::state) r.needs_forces = true;
+    for (std::size_t b = 0; b < bearings; ++b) {
+      if (i == r.pressure_channel[b] || i == r.pressure_channel[b] + 1) r.needs_pressure[b] = 1;
+      if (i == r.load_zone_channel[b]) r.needs_load_zone[b] = 1;
+    }
+  }
+}
+
+// The closest channel name by edit distance, for a pattern that matches nothing.
+std::string closest_channel(const std::string& pattern, const std::vector<io::Channel>& channels) {
+  std::string best;
+  std::size_t best_distance = std::string::npos;
+  for (const io::Channel& ch : channels) {
+    const std::string& name = ch.name;
+    std::vector<std::size_t> previous(name.size() + 1), current(name.size() + 1);
+    for (std::size_t j = 0; j <= name.size(); ++j) previous[j] = j;
+    for (std::size_t i = 1; i <= pattern.size(); ++i) {
+      current[0] = i;
+      for (std::size_t j = 1; j <= name.size(); ++j) {
+        current[j] = std::min({previous[j] + 1, current[j - 1] + 1,
+                               previous[j - 1] + (pattern[i - 1] == name[j - 1] ? 0 : 1)});
+      }
+      std::swap(previous, current);
+    }
+    if (previous[name.size()] < best_distance) {
+      best_distance = previous[name.size()];
+      best = name;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+void select_channels(Recorder& r, const std::vector<std::string>& patterns,
+                     const SourceLocation& where) {
+  std::vector<std::size_t> selected;
+  for (const std::string& pattern : patterns) {
+    bool matched = false;
+    for (std::size_t i = 0; i < r.channels.size(); ++i) {
+      if (fnmatch(pattern.c_str(), r.channels[i].name.c_str(), 0) == 0) {
+        selected.push_back(i);
+        matched = true;
+      }
+    }
+    if (!matched) {
+      throw InputError(where, "output.signals", "\"" + pattern + "\"",
+                       "matches no channel of this case",
+                       fmt::format("a channel name or glob pattern (*, ?, [...]); did you mean "
+                                   "\"{}\"? (channels: docs/results.md)",
+                                   closest_channel(pattern, r.channels)));
+    }
+  }
+  apply_selection(r, std::move(selected));
+}
+
+void keep_channels(Recorder& r, const std::vector<std::string>& names) {
+  std::vector<std::size_t> selected;
+  for (const std::string& name : names) {
+    const auto at = std::find_if(r.channels.begin(), r.channels.end(),
+                                 [&](const io::Channel& ch) { return ch.name == name; });
+    if (at == r.channels.end()) throw std::invalid_argument("no channel named " + name);
+    selected.push_back(static_cast<std::size_t>(at - r.channels.begin()));
+  }
+  if (selected.empty()) {
+    // Nothing asked for (a sweep output that needs no column): keep the cheapest one.
+    selected.push_back(0);
+  }
+  apply_selection(r, std::move(selected));
 }
 
 Recorder make_recorder(const model::System& system) {
@@ -50,7 +141,7 @@ Recorder make_recorder(const model::System& system) {
       r.add(body.name + "." + kDofNames[k], displacement_unit(k), kAbsoluteDisplacement);
       r.add(body.name + ".velocity." + kDofNames[k], velocity_unit(k), "absolute velocity");
       r.add(body.name + ".acceleration." + kDofNames[k], acceleration_unit(k),
-            "absolute acceleration");
+            "absolute acceleration", ChannelSource::forces);
       if (excited && k == system.excitation_axis) {
         r.add(body.name + ".relative." + kDofNames[k], "m", kRelativeDisplacement);
       }
@@ -62,41 +153,49 @@ Recorder make_recorder(const model::System& system) {
   }
   for (const model::BearingConnector& c : system.bearings) {
     const char* parts[] = {"force.x", "force.y", "force.z", "moment.x", "moment.y"};
+    const ChannelSource forces = ChannelSource::forces;
     for (int k = 0; k < model::kDofCount; ++k) {
       r.add(c.name + "." + parts[k], k < 3 ? "N" : "N*m",
-            "load carried by the bearing (bearing frame), acting on the outer body");
+            "load carried by the bearing (bearing frame), acting on the outer body", forces);
     }
     r.add(c.name + ".cage_angle", "rad", "cage angle θ_c (element azimuths turn with it)");
-    r.add(c.name + ".max_element_load", "N", "largest element load");
-    r.add(c.name + ".loaded_elements", "1", "number of loaded elements");
+    r.add(c.name + ".max_element_load", "N", "largest element load", forces);
+    r.add(c.name + ".loaded_elements", "1", "number of loaded elements", forces);
+    r.pressure_channel.push_back(r.channels.size());
     r.add(c.name + ".max_pressure.inner", "Pa",
-          "peak Hertz contact pressure at the inner race over all elements");
+          "peak Hertz contact pressure at the inner race over all elements",
+          ChannelSource::pressure);
     r.add(c.name + ".max_pressure.outer", "Pa",
-          "peak Hertz contact pressure at the outer race over all elements");
+          "peak Hertz contact pressure at the outer race over all elements",
+          ChannelSource::pressure);
+    r.load_zone_channel.push_back(r.channels.size());
     r.add(c.name + ".load_zone", "rad",
-          "angular extent of the loaded azimuths (2 psi_l for one zone; pi = Stribeck's +-90 deg)");
+          "angular extent of the loaded azimuths (2 psi_l for one zone; pi = Stribeck's +-90 deg)",
+          ChannelSource::load_zone);
     r.bearing_monitors.emplace_back(c.model);
     if (c.record_elements) {
       for (int j = 0; j < c.model.element_count; ++j) {
-        r.add(fmt::format("{}.element_{}.load", c.name, j), "N", "element load Q_j");
-        r.add(fmt::format("{}.element_{}.contact_angle", c.name, j), "rad",
-              "element contact angle");
+        r.add(fmt::format("{}.element_{}.load", c.name, j), "N", "element load Q_j", forces);
+        r.add(fmt::format("{}.element_{}.contact_angle", c.name, j), "rad", "element contact angle",
+              forces);
       }
     }
   }
-  for (const model::Gap& g : system.gaps) r.add(g.name + ".force", "N", "gap contact force");
+  for (const model::Gap& g : system.gaps) {
+    r.add(g.name + ".force", "N", "gap contact force", ChannelSource::forces);
+  }
   for (const model::SpringDamper& sp : system.springs) {
     for (int k = 0; k < model::kDofCount; ++k) {
       if (sp.stiffness[k] == 0.0 && sp.damping[k] == 0.0 && sp.preload_force[k] == 0.0) continue;
       r.add(sp.name + ".force." + kDofNames[k], k < 3 ? "N" : "N*m",
-            "force of the spring on its second body");
+            "force of the spring on its second body", ChannelSource::forces);
     }
   }
   for (const model::MaxwellElement& e : system.maxwells) {
     for (int k = 0; k < model::kDofCount; ++k) {
       if (e.state_index[k] < 0) continue;
       r.add(e.name + ".force." + kDofNames[k], k < 3 ? "N" : "N*m",
-            "force of the Maxwell element on its second body");
+            "force of the Maxwell element on its second body", ChannelSource::forces);
     }
   }
   // Connector-owned first-order states, by their blocks: "<connector>.<state>".
@@ -108,13 +207,15 @@ Recorder make_recorder(const model::System& system) {
     }
   }
   r.row.resize(r.channels.size());
+  apply_selection(r, {});
   return r;
 }
 
 void fill_row(const model::System& system, model::SystemData& data, Recorder& r, double t,
               const std::vector<double>& y) {
   r.ydot.resize(y.size());
-  model::rhs(system, data, t, y.data(), r.ydot.data());
+  // Without it the force-derived columns keep stale values; no selected column reads them.
+  if (r.needs_forces) model::rhs(system, data, t, y.data(), r.ydot.data());
   const int n = system.dof_count;
   const bool excited = system.excited;
   const model::BaseMotion base = system.excitation.at(t);
@@ -150,19 +251,26 @@ void fill_row(const model::System& system, model::SystemData& data, Recorder& r,
     r.row[c++] = d.load.empty() ? 0.0 : *std::max_element(d.load.begin(), d.load.end());
     r.row[c++] = d.loaded_elements;
     const bearing::ContactMonitor& monitor = r.bearing_monitors[b];
-    const std::array<double, 2> pressure = monitor.max_pressure(d);
-    r.row[c++] = pressure[0];
-    r.row[c++] = pressure[1];
-    // Seed of the load-zone search: the azimuth of the most deflected element, in [0, 2π).
-    const auto deepest = std::max_element(d.deflection.begin(), d.deflection.end());
-    double seed = 0.0;
-    if (deepest != d.deflection.end()) {
-      const auto j = static_cast<size_t>(deepest - d.deflection.begin());
-      seed = std::fmod(system.bearings[b].model.azimuth[j] + model::cage_angle(system, b, t),
-                       2.0 * kPi);
-      if (seed < 0.0) seed += 2.0 * kPi;
+    if (r.needs_pressure[b]) {
+      const std::array<double, 2> pressure = monitor.max_pressure(d);
+      r.row[c] = pressure[0];
+      r.row[c + 1] = pressure[1];
     }
-    r.row[c++] = monitor.load_zone(data.bearing_u[b], seed);
+    c += 2;
+    if (r.needs_load_zone[b]) {
+      // Seed of the load-zone scan (where the closed form does not apply): the azimuth of the
+      // most deflected element, in [0, 2π).
+      const auto deepest = std::max_element(d.deflection.begin(), d.deflection.end());
+      double seed = 0.0;
+      if (deepest != d.deflection.end()) {
+        const auto j = static_cast<size_t>(deepest - d.deflection.begin());
+        seed = std::fmod(system.bearings[b].model.azimuth[j] + model::cage_angle(system, b, t),
+                         2.0 * kPi);
+        if (seed < 0.0) seed += 2.0 * kPi;
+      }
+      r.row[c] = monitor.load_zone(data.bearing_u[b], seed);
+    }
+    ++c;
     if (system.bearings[b].record_elements) {
       for (size_t j = 0; j < d.load.size(); ++j) {
         r.row[c++] = d.load[j];
@@ -189,6 +297,7 @@ void fill_row(const model::System& system, model::SystemData& data, Recorder& r,
     for (int i = 0; i < b.size; ++i)
       r.row[c++] = y[first_order + static_cast<size_t>(b.offset + i)];
   }
+  for (std::size_t k = 0; k < r.selected.size(); ++k) r.selected_row[k] = r.row[r.selected[k]];
 }
 
 std::vector<Attribute> natural_frequency_attributes(const model::System& system,
@@ -258,7 +367,15 @@ void store(io::ResultsWriter& writer, const std::vector<Attribute>& attributes) 
   }
 }
 
-CaseRun::CaseRun(const config::Case& c) : case_(&c), data_(model::make_data(c.system)) {
+CaseRun::CaseRun(const config::Case& c, const std::vector<std::string>* only_channels)
+    : case_(&c), data_(model::make_data(c.system)) {
+  // The selection first: a pattern that matches nothing is an input error, before any work.
+  recorder_ = make_recorder(c.system);
+  if (only_channels != nullptr) {
+    keep_channels(recorder_, *only_channels);
+  } else if (!c.output.signals.empty()) {
+    select_channels(recorder_, c.output.signals, c.output.signals_location);
+  }
   const int n = c.system.dof_count;
   initial_.assign(static_cast<size_t>(c.system.state_size()), 0.0);
   if (c.simulation.initial_state == config::InitialState::equilibrium) {
@@ -276,14 +393,13 @@ CaseRun::CaseRun(const config::Case& c) : case_(&c), data_(model::make_data(c.sy
     initial_[static_cast<size_t>(i)] += c.initial_offset[static_cast<size_t>(i)];
     initial_[static_cast<size_t>(n + i)] = c.initial_velocity[static_cast<size_t>(i)];
   }
-  recorder_ = make_recorder(c.system);
 }
 
 solver::Outcome CaseRun::integrate(const RowSink& sink) {
   const config::Case& c = *case_;
   auto observe = [&](double t, const std::vector<double>& state) {
     fill_row(c.system, data_, recorder_, t, state);
-    return sink(t, recorder_.row);
+    return sink(t, recorder_.recorded_row());
   };
   return solver::integrate(c.system, data_, initial_, 0.0, c.simulation.duration,
                            1.0 / c.simulation.sample_rate, c.simulation.solver, observe);

@@ -16,17 +16,15 @@
 namespace raceway::solver {
 namespace {
 
-// Degree of ARKODE's Hermite dense output at the output times. ARKODE (6.4) picks degree
-// order − 1 = 4 for Dormand–Prince, and a degree-4 Hermite interpolant costs one extra
-// right-hand side per *output sample* (not per step): 200 k extra rhs for 10 s at 20 kHz, a
-// fifth of the whole run. The cubic one uses only the step's end values and slopes; measured on
-// the thesis case (bench/README.md) it changes the error against the tight reference by < 0.005
-// percentage points at every vibration tolerance tried (the output spacing is a fraction of a
-// step, and the states are not interpolated back into the integration). Explicit methods only:
-// an implicit method's steps span many output samples on a stiff case, where the cubic loses
-// accuracy (7.7e-5 relative in Integrator.ImplicitMethodsReachTheSameState), and it makes
-// fewer steps per output, so ARKStep keeps ARKODE's default.
-constexpr int kOutputInterpolantDegree = 3;
+// Dense output of the explicit method at the output times: ARKODE's Lagrange module of degree
+// 4 (a polynomial through the last five step solutions). Its default for Dormand–Prince, a
+// degree-4 Hermite polynomial, costs one extra right-hand side per *output sample* in ARKODE
+// 6.4 (not per step): 200 k of 935 k for 10 s of the thesis case at 20 kHz. Measured against
+// the tight references (bench/README.md, all shipped examples): Lagrange 4 costs nothing and
+// stays within 0.35 % everywhere (thesis 0.030 % vs 0.024 %, the defects case 0.35 % vs
+// 0.16 %); a cubic Hermite one (also free) reached 0.62 % on the defects case. The implicit
+// methods keep ARKODE's default: their long steps span many output samples.
+constexpr int kOutputInterpolantDegree = 4;
 
 // Running peak-to-peak of every state over a trailing window of output samples: the current
 // block and the last kHistory complete ones (fixed storage, no allocation after construction).
@@ -396,6 +394,7 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
       flag = ERKStepSetTableNum(memory, table);
     }
     if (flag == 0) flag = ERKStepSetMaxNumSteps(memory, options.max_steps);
+    if (flag == 0) flag = ERKStepSetInterpolantType(memory, ARK_INTERP_LAGRANGE);
     if (flag == 0) flag = ERKStepSetInterpolantDegree(memory, kOutputInterpolantDegree);
   }
   if (memory == nullptr) {

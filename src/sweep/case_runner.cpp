@@ -167,7 +167,24 @@ CaseResult run_case(const config::SweepPlan& plan, std::size_t index) {
   result.signals.assign(plan.record.size(), std::vector<double>(plan.record_samples, kNaN));
   try {
     const config::Case c = config::read_case_text(plan.case_text(index), plan.base_path);
-    run::CaseRun run(c);
+    // A case records what the sweep's outputs and [sweep.record] use, nothing else (the base
+    // case's own [output] selection is for `raceway run`); bearing monitors no output reads
+    // are then not computed.
+    std::vector<std::string> needed;
+    for (const config::OutputSpec& o : plan.outputs) {
+      switch (o.type) {
+        case config::OutputType::max_element_load:
+          needed.push_back(o.bearing + ".max_element_load");
+          break;
+        case config::OutputType::max_pressure:
+          needed.push_back(o.bearing + ".max_pressure.inner");
+          needed.push_back(o.bearing + ".max_pressure.outer");
+          break;
+        default: needed.push_back(o.signal);
+      }
+    }
+    for (const config::RecordedSignal& s : plan.record) needed.push_back(s.name);
+    run::CaseRun run(c, &needed);
     const std::vector<io::Channel>& channels = run.channels();
 
     // Only the columns the outputs and recorded signals use are kept.

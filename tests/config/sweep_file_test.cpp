@@ -327,3 +327,34 @@ TEST(SweepFile, BadSweepFilesNameTheFileAndKey) {
 
 }  // namespace
 }  // namespace raceway::test
+
+namespace raceway::test {
+namespace {
+
+// [sweep.record] signals take the [output] syntax: names and glob patterns, each channel once,
+// in the order matched; a pattern that matches nothing names the key.
+TEST(SweepFile, RecordedSignalsAcceptGlobPatterns) {
+  const auto plan = plan_of(R"(
+[[sweep.axis]]
+key = "body[0].speed.speed"
+values = ["1000 rpm", "2000 rpm"]
+[sweep.record]
+signals = ["shaft.velocity.*", "shaft.x", "shaft.velocity.x"]
+)");
+  std::vector<std::string> names;
+  for (const auto& s : plan.record) names.push_back(s.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"shaft.velocity.x", "shaft.velocity.y", "shaft.x"}));
+  EXPECT_EQ(plan.record[0].unit, "m/s");
+  const std::string message = error_of(R"(
+[[sweep.axis]]
+key = "body[0].speed.speed"
+values = ["1000 rpm", "2000 rpm"]
+[sweep.record]
+signals = ["shaft.acceleration.q*"]
+)");
+  EXPECT_NE(message.find("sweep.record.signals"), std::string::npos) << message;
+  EXPECT_NE(message.find("matches no channel"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace raceway::test

@@ -7,6 +7,7 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -96,6 +97,37 @@ class ResultsFormatTest : public ::testing::TestWithParam<ResultsFormat> {
   ScratchDirectory scratch_;
   std::string path_ = scratch_.file(GetParam() == ResultsFormat::hdf5 ? "run.h5" : "run.csv");
 };
+
+// float32 storage: every sample reads back as the float nearest the double written, and
+// NaN/inf stay what they are.
+TEST_P(ResultsFormatTest, Float32SamplesReadBackAsTheNearestFloat) {
+  {
+    ResultsWriter writer(path_, shaft_channels(), example_metadata(), GetParam(), 7,
+                         SignalStorage{.float32 = true, .compress = false});
+    write_samples(writer, 100);
+    const double special[3] = {std::nan(""), INFINITY, 1e300};
+    writer.append(100.0, special);
+    writer.finish(true, "ok");
+  }
+  const ResultsData data = read_results(path_);
+  ASSERT_EQ(data.time.size(), 101u);
+  for (std::size_t row = 0; row < 100; ++row) {
+    EXPECT_TRUE(bit_identical(data.time[row], sample_time(row))) << row;  // time stays float64
+    for (std::size_t c = 0; c < 3; ++c) {
+      // HDF5 stores the float itself; CSV its shortest text, which reads back as a double
+      // that rounds to that same float.
+      const float expected = static_cast<float>(sample_value(row, c));
+      if (GetParam() == ResultsFormat::hdf5) {
+        ASSERT_TRUE(bit_identical(data.values[c][row], static_cast<double>(expected))) << row;
+      } else {
+        ASSERT_EQ(static_cast<float>(data.values[c][row]), expected) << row << " " << c;
+      }
+    }
+  }
+  EXPECT_TRUE(std::isnan(data.values[0][100]));
+  EXPECT_EQ(data.values[1][100], INFINITY);
+  EXPECT_EQ(data.values[2][100], INFINITY);  // beyond float range (IEEE rounding)
+}
 
 // 7-row chunks: 100 rows cross 14 chunk boundaries and end in a partial chunk; 105 rows end
 // exactly on one.
@@ -549,6 +581,49 @@ TEST(ResultsCsvLayout, MatchesTheDocumentedLayout) {
             "5.0000000000000002e-05,0.33333333333333331,0\n"
             "# complete = 1\n"
             "# status = \"ok\"\n");
+}
+
+}  // namespace
+}  // namespace raceway::io
+
+namespace raceway::io {
+namespace {
+
+// Issue 14's figure: 50 s at 20 kHz of 5 float32 channels fits in < 25 MB (1e6 rows: 20 MB of
+// samples + the compressed time axis); and compression (shuffle + gzip) keeps values exact and
+// shrinks a smooth signal.
+TEST(ResultsStorage, FiftySecondsOfFiveFloat32ChannelsFitIn25MB) {
+  test::ScratchDirectory scratch;
+  const std::vector<Channel> channels = {{"shaft.x", "m", "a"},
+                                         {"shaft.y", "m", "b"},
+                                         {"shaft.z", "m", "c"},
+                                         {"upper.force.z", "N", "d"},
+                                         {"lower.force.z", "N", "e"}};
+  const std::size_t rows = 1000000;  // 50 s at 20 kHz
+  for (const bool compress : {false, true}) {
+    const std::string path = scratch.file(compress ? "packed.h5" : "plain.h5");
+    {
+      ResultsWriter writer(path, channels, example_metadata(), ResultsFormat::hdf5, 4096,
+                           SignalStorage{.float32 = true, .compress = compress});
+      std::array<double, 5> row{};
+      for (std::size_t i = 0; i < rows; ++i) {
+        const double t = static_cast<double>(i) / 20000.0;
+        for (std::size_t c = 0; c < 5; ++c) row[c] = 1e-6 * std::sin(2.0 * 3.14159 * 280.0 * t + c);
+        writer.append(t, row);
+      }
+      writer.finish(true, "ok");
+    }
+    const auto bytes = std::filesystem::file_size(path);
+    EXPECT_LT(bytes, 25u * 1000u * 1000u) << path;
+    if (compress) {
+      EXPECT_LT(bytes, std::filesystem::file_size(scratch.file("plain.h5")));
+      const ResultsData data = read_results(path);
+      const double t = 123457.0 / 20000.0;
+      EXPECT_EQ(
+          data.values[2][123457],
+          static_cast<double>(static_cast<float>(1e-6 * std::sin(2.0 * 3.14159 * 280.0 * t + 2))));
+    }
+  }
 }
 
 }  // namespace

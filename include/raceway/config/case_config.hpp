@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "raceway/core/error.hpp"
+#include "raceway/io/results_file.hpp"
 #include "raceway/model/system.hpp"
 #include "raceway/solver/integrator.hpp"
 
@@ -61,11 +63,21 @@ struct ExcitationInput {
   std::string column;                 ///< file: "" = the only column besides time
 };
 
+/// The [output] table: which channels a run writes and how (docs/case_file.md "Output").
+struct OutputSettings {
+  /// Channel names or glob patterns (fnmatch: *, ?, [...]); empty = every channel. Checked
+  /// against the run's channels by run::CaseRun (a pattern that matches nothing is an error).
+  std::vector<std::string> signals;
+  SourceLocation signals_location;  ///< where `signals` was written, for those errors
+  io::SignalStorage storage;        ///< precision ("float64" | "float32") and compression
+};
+
 struct Case {
   std::string path;         ///< the case file as given
   std::string config_text;  ///< its text (stored in the results)
   model::System system;
   SimulationSettings simulation;
+  OutputSettings output;
   /// Per state DOF: displacement and velocity added to the initial state (a release test).
   std::vector<double> initial_offset;    ///< (n)
   std::vector<double> initial_velocity;  ///< (n)

@@ -35,6 +35,15 @@ struct Channel {
 
 enum class ResultsFormat { hdf5, csv };
 
+/// How the signal samples are stored (case files: [output] precision, compression).
+struct SignalStorage {
+  /// float32 halves the file (7 significant digits: 1e-7 relative, far below any sensor's
+  /// noise); the time axis stays float64 either way.
+  bool float32 = false;
+  /// HDF5 only: shuffle + gzip level 1 on /signals (slower writing, ~20 % smaller for float64).
+  bool compress = false;
+};
+
 /// What the file records about the run besides the signals. Attribute keys are made of
 /// letters, digits, '_', '.' and '-'; the keys program_version, config_path, config_text,
 /// complete and status are set by the writer itself and may not be used.
@@ -60,8 +69,10 @@ class ResultsWriter {
   /// Throws raceway::InputError naming the path when the file cannot be created (missing
   /// directory, no permission) and std::invalid_argument for a bad channel, attribute key or
   /// chunk_rows.
+  /// \param storage     sample type and compression of the signals
   ResultsWriter(std::string path, std::vector<Channel> channels, RunMetadata metadata,
-                ResultsFormat format = ResultsFormat::hdf5, std::size_t chunk_rows = 4096);
+                ResultsFormat format = ResultsFormat::hdf5, std::size_t chunk_rows = 4096,
+                SignalStorage storage = {});
   /// Without finish() (an exception is unwinding past the run): closes and deletes the
   /// .partial file, so that no half-written file is mistaken for a result.
   ~ResultsWriter();

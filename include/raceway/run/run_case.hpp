@@ -23,21 +23,62 @@ namespace raceway::run {
 inline constexpr const char* kAbsoluteDisplacement = "absolute displacement";
 inline constexpr const char* kRelativeDisplacement = "displacement relative to the base";
 
+/// What a channel needs beyond the state and the prescribed motions: fill_row() skips the work
+/// no selected channel needs.
+enum class ChannelSource : unsigned char {
+  state,     ///< displacements, velocities, connector states, speeds, angles, base motion
+  forces,    ///< one right-hand side: accelerations, connector forces, element loads
+  pressure,  ///< forces, then the bearing's peak Hertz pressures
+  load_zone  ///< forces, then the bearing's load zone
+};
+
 /// What each recorded column is computed from; fill_row() fills one row. Channels and their
-/// order are documented in docs/results.md.
+/// order are documented in docs/results.md. With a selection (select_channels, keep_channels)
+/// the rows handed on are the selected columns only, and the parts of a row no selected column
+/// needs are not computed.
 struct Recorder {
-  std::vector<io::Channel> channels;
+  std::vector<io::Channel> channels;                      ///< every channel of the system
+  std::vector<ChannelSource> sources;                     ///< dim channels
   std::vector<double> row;                                ///< the current row, dim channels
   std::vector<double> ydot;                               ///< scratch for the accelerations
   std::vector<bearing::ContactMonitor> bearing_monitors;  ///< one per bearing connector
+  std::vector<std::size_t> pressure_channel;              ///< per bearing: max_pressure.inner
+  std::vector<std::size_t> load_zone_channel;             ///< per bearing: load_zone
 
-  void add(std::string name, std::string unit, std::string description);
+  // The selection (all channels until one is made).
+  std::vector<std::size_t> selected;  ///< indices into channels, ascending; empty = all
+  std::vector<io::Channel> selected_channels;
+  std::vector<double> selected_row;
+  bool needs_forces = true;
+  std::vector<unsigned char> needs_pressure, needs_load_zone;  ///< per bearing
+
+  void add(std::string name, std::string unit, std::string description,
+           ChannelSource source = ChannelSource::state);
+  /// The channels handed on: the selected ones, or all.
+  const std::vector<io::Channel>& recorded_channels() const {
+    return selected.empty() ? channels : selected_channels;
+  }
+  /// The current row as handed on (after fill_row).
+  std::span<const double> recorded_row() const {
+    return selected.empty() ? std::span<const double>(row) : std::span<const double>(selected_row);
+  }
 };
 
 /// The channels of a system (the system must outlive the recorder: the monitors point into it).
 Recorder make_recorder(const model::System& system);
 
-/// Fill recorder.row for state y (2n + m) at time t (evaluates the right-hand side once).
+/// Keep the channels that match any of `patterns` (exact names or glob patterns: *, ?, [...]),
+/// in channel order. Throws raceway::InputError at `where` (key output.signals) for a pattern
+/// that matches no channel, with the closest channel name.
+void select_channels(Recorder& recorder, const std::vector<std::string>& patterns,
+                     const SourceLocation& where);
+
+/// Keep exactly the channels named (sweeps: what their outputs use). std::invalid_argument for
+/// a name that is not a channel.
+void keep_channels(Recorder& recorder, const std::vector<std::string>& names);
+
+/// Fill recorder.row (and the selected row) for state y (2n + m) at time t: one right-hand
+/// side unless no selected channel needs forces.
 void fill_row(const model::System& system, model::SystemData& data, Recorder& recorder, double t,
               const std::vector<double>& y);
 
@@ -72,10 +113,14 @@ using RowSink = std::function<bool(double time, std::span<const double> row)>;
 /// builds the recorder; integrate() runs it. The case must outlive the run.
 class CaseRun {
  public:
-  /// Throws raceway::ComputeError when the equilibrium start has no solution.
-  explicit CaseRun(const config::Case& c);
+  /// Records the case's [output] signals (all channels when it has none), or exactly
+  /// `only_channels` when given (sweeps). Throws raceway::InputError for a selection that
+  /// matches no channel (before any work) and raceway::ComputeError when the equilibrium start
+  /// has no solution.
+  explicit CaseRun(const config::Case& c, const std::vector<std::string>* only_channels = nullptr);
 
-  const std::vector<io::Channel>& channels() const { return recorder_.channels; }
+  /// The recorded channels (the selection), in the order of every row handed to the sink.
+  const std::vector<io::Channel>& channels() const { return recorder_.recorded_channels(); }
   /// Newton iterations of the equilibrium start (0 when starting at rest).
   int equilibrium_iterations() const { return equilibrium_iterations_; }
   /// The equilibrium displacement (n), empty when starting at rest.
