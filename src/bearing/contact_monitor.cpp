@@ -10,14 +10,18 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * ContactMonitor::kPi;
 
-// Rotate (c, s) = (cos x, sin x) by d: (cos(x + d), sin(x + d)); a series for the small
-// corrections of a Newton step (exact to round-off for |d| < 1e-4), libm otherwise.
+// Rotate (c, s) = (cos x, sin x) by d: (cos(x + d), sin(x + d)); Taylor series to d^10 and
+// d^11 for the corrections of a Newton step (remainders d^12/12! and d^13/13!: below 1e-24 for
+// |d| < 0.05, exact to round-off), libm otherwise.
 void rotate(double& c, double& s, double d) {
   double cd = 0.0, sd = 0.0;
-  if (std::abs(d) < 1e-4) {
+  if (std::abs(d) < 0.05) {
     const double d2 = d * d;
-    cd = 1.0 - 0.5 * d2 * (1.0 - d2 / 12.0);
-    sd = d * (1.0 - d2 / 6.0);
+    cd = 1.0 -
+         d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0 * (1.0 - d2 / 90.0))));
+    sd = d *
+         (1.0 - d2 / 6.0 *
+                    (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0 * (1.0 - d2 / 72.0 * (1.0 - d2 / 110.0)))));
   } else {
     cd = std::cos(d);
     sd = std::sin(d);
@@ -117,9 +121,9 @@ namespace raceway::bearing {
 // intersections of the arc where that harmonic is positive with its half-circle. Exact always.
 bool ContactMonitor::closed_form_zone(const Predicate& t, double& measure) const {
   if (!t.ball) {
-    const double tilt = std::hypot(t.tc, t.ts);
+    const double tilt = std::sqrt(t.tc * t.tc + t.ts * t.ts);
     if (!(tilt * t.end > 0.0)) {
-      const double amplitude = std::hypot(t.rc, t.rs);
+      const double amplitude = std::sqrt(t.rc * t.rc + t.rs * t.rs);
       measure = 2.0 * positive_half_width(t.r0, amplitude);
       return std::isfinite(measure);
     }
@@ -127,7 +131,7 @@ bool ContactMonitor::closed_form_zone(const Predicate& t, double& measure) const
     measure = 0.0;
     for (const double sign : {1.0, -1.0}) {
       const double fc = t.rc + sign * t.end * t.tc, fs = t.rs + sign * t.end * t.ts;
-      const double amplitude = std::hypot(fc, fs);
+      const double amplitude = std::sqrt(fc * fc + fs * fs);
       const double centre = amplitude > 0.0 ? std::atan2(fs, fc) : 0.0;
       measure += arc_intersection(centre, positive_half_width(t.r0, amplitude),
                                   sign > 0.0 ? tilt_centre : tilt_centre + kPi, 0.5 * kPi);
@@ -136,7 +140,7 @@ bool ContactMonitor::closed_form_zone(const Predicate& t, double& measure) const
   }
 
   if (t.one_sided) {  // p > 0 must hold everywhere (or nowhere) for g alone to decide
-    const double p_amplitude = std::hypot(t.pc, t.ps);
+    const double p_amplitude = std::sqrt(t.pc * t.pc + t.ps * t.ps);
     if (t.p0 + p_amplitude <= 0.0) {
       measure = 0.0;
       return true;
@@ -149,7 +153,9 @@ bool ContactMonitor::closed_form_zone(const Predicate& t, double& measure) const
   const double b1 = 2.0 * (t.p0 * t.ps + t.q0 * t.qs);
   const double a2 = 0.5 * (t.pc * t.pc - t.ps * t.ps + t.qc * t.qc - t.qs * t.qs);
   const double b2 = t.pc * t.ps + t.qc * t.qs;
-  const double amplitude = std::hypot(a1, b1), second = std::hypot(a2, b2);
+  // Plain square roots: displacements of metres at most, so the squares neither overflow nor
+  // underflow (hypot's guards cost more than the rest of this function's set-up).
+  const double amplitude = std::sqrt(a1 * a1 + b1 * b1), second = std::sqrt(a2 * a2 + b2 * b2);
   if (!std::isfinite(a0 + amplitude + second)) return false;
   if (a0 - second > amplitude) {
     measure = kTwoPi;

@@ -52,6 +52,8 @@ class ContactMonitor {
   std::array<double, 2> max_pressure(const BearingData& d) const {
     std::array<double, 2> peak{0.0, 0.0};
     if (model_->law == ElementLaw::ball) {
+      // The largest C(α_j)³ Q_j, then one cube root per race (x ↦ x^{1/3} is monotone): the
+      // same peak as max C Q^{1/3}, without a cube root per ball.
       for (size_t j = 0; j < d.load.size(); ++j) {
         const double q = d.load[j];
         if (!(q > 0.0)) continue;
@@ -65,13 +67,12 @@ class ContactMonitor {
             b1[r] = b0;
           }
         }
-        const double cube_root = std::cbrt(q);
         for (int r = 0; r < 2; ++r) {
           const double c = x * b1[r] - b2[r] + series_[r][0];
-          peak[r] = std::max(peak[r], c * cube_root);
+          peak[r] = std::max(peak[r], c * c * c * q);
         }
       }
-      return peak;
+      return {std::cbrt(peak[0]), std::cbrt(peak[1])};
     }
     double q_max = 0.0;
     for (double q : d.slice_load) q_max = std::max(q_max, q);
