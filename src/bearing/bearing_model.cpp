@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -252,6 +254,25 @@ void evaluate_balls(const BearingModel& model, const Vector5& u, const double* e
 
 // Cylindrical rollers, sliced. With the generalised direction of slice k of roller j,
 // g = (cos ψ, sin ψ, 0, −z_k sin ψ, z_k cos ψ):  F = Σ q g,  ∂F/∂u = Σ (dq/dδ) g gᵀ.
+// δ^{1/9} for δ > 0 (the slice law Q = K δ^{10/9}) without libm: r = δ^{−1/9} seeded from the
+// exponent bits (the bit pattern of a double is ≈ an affine function of its log2, so
+// bits(r) ≈ (10/9)·bits(1) − bits(δ)/9, within 7 %), six division-free Newton steps
+// r ← r (1 + (1 − δ r⁹)/9) (error ≈ 5e² per step: 7e-2 → 2e-2 → 3e-3 → 4e-5 → 6e-9 → 2e-16,
+// the sixth to rounding), then δ^{1/9} = δ r⁸. Worst 2e-15 relative over δ in 1e-13…1e-2 m
+// (1e7 samples against long double powl; glibc's exp2(log2(δ)/9) 8e-16), at about half its
+// cost (rail pit run: 722 M → 630 M instructions, callgrind).
+inline double ninth_root(double delta) {
+  constexpr std::uint64_t one = 0x3FF0000000000000ull;  // bits of 1.0
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(delta);
+  double r = std::bit_cast<double>(one + one / 9 - bits / 9);
+  for (int i = 0; i < 6; ++i) {
+    const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+    r += r * (1.0 - delta * r8 * r) * (1.0 / 9.0);
+  }
+  const double r2 = r * r, r4 = r2 * r2;
+  return delta * (r4 * r4);
+}
+
 template <bool kJacobian>
 void evaluate_rollers(const BearingModel& model, const Vector5& u, const double* extra,
                       int extra_stride_element, int extra_stride_slice, BearingData& data,
@@ -284,9 +305,7 @@ void evaluate_rollers(const BearingModel& model, const Vector5& u, const double*
       const double zk = position[k];
       const double delta = radial + zk * tilt - e[k * extra_stride_slice];
       const double positive = delta > 0.0 ? delta : 0.0;
-      // δ^{1/9} = 2^{log2(δ)/9}, only where the slice touches: 4x faster than ∛∛δ and 1.6x
-      // faster than pow in glibc (bench), ~1e-15 relative.
-      const double ninth = positive > 0.0 ? std::exp2(std::log2(positive) * (1.0 / 9.0)) : 0.0;
+      const double ninth = positive > 0.0 ? ninth_root(positive) : 0.0;
       const double q = k_slice * positive * ninth;   // K δ^{10/9}
       const double kq = exponent * k_slice * ninth;  // dq/dδ
       slice_deflection[k] = delta;
