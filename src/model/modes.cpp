@@ -131,7 +131,14 @@ static void damped_modes(const System& system, SystemData& data,
                          ModalAnalysis& result) {
   const int n = system.dof_count;
   // Damped: A = ∂ẏ/∂y of rhs at t = 0, y = [q₀, 0, z₀] with the connector states relaxed at q₀
-  // (the augmented first-order system when connectors own states).
+  // (the augmented first-order system when connectors own states), linearised with the base
+  // held at its reference position: q₀ is the equilibrium of a resting base, and the modes are
+  // those of the structure on a clamped table. Evaluating the rhs with the excitation on put
+  // the base at its d(0), v(0) instead — 754 µm for a 0.04 g²/Hz random input, past the ESA
+  // pair's 60 µm snubber — and linearised a different, snubber-stiffened state (issue 14: damped
+  // mode 2024.64 Hz under random input against 777.06 Hz under sine).
+  System held = system;
+  held.excitation = BaseExcitation::none();
   const int states = system.state_size();
   std::vector<double> y(static_cast<size_t>(states), 0.0);
   std::copy(displacement.begin(), displacement.end(), y.begin());
@@ -149,9 +156,9 @@ static void damped_modes(const System& system, SystemData& data,
                                : (rotation ? options.angular_step : options.velocity_step);
     const double y0 = y[static_cast<size_t>(j)];
     y[static_cast<size_t>(j)] = y0 + h;
-    rhs(system, data, 0.0, y.data(), plus.data());
+    rhs(held, data, 0.0, y.data(), plus.data());
     y[static_cast<size_t>(j)] = y0 - h;
-    rhs(system, data, 0.0, y.data(), minus.data());
+    rhs(held, data, 0.0, y.data(), minus.data());
     y[static_cast<size_t>(j)] = y0;
     for (int i = 0; i < states; ++i) {
       a(i, j) = (plus[static_cast<size_t>(i)] - minus[static_cast<size_t>(i)]) / (2.0 * h);

@@ -17,10 +17,11 @@
 // quite, and the asymmetry max|K − Kᵀ| / max|K| is reported. Gyroscopic coupling and damping do
 // not enter the undamped modes.
 //
-// Damped modes (optional). The first-order state matrix A = ∂ẏ/∂y of model::rhs at t = 0,
-// y = [q₀, 0, z₀] (central differences; velocity steps 1 µm/s and 10 µrad/s; z₀ the relaxed
-// connector states, stepped like displacements), includes external and contact damping,
-// spring–damper damping, gyroscopic coupling and connector states (Maxwell elements: the
+// Damped modes (optional). The first-order state matrix A = ∂ẏ/∂y of model::rhs at t = 0 with
+// the base held at rest (any excitation off: the modes of the structure on a clamped table, the
+// same for every input), y = [q₀, 0, z₀] (central differences; velocity steps 1 µm/s and 10 µrad/s;
+// z₀ the relaxed connector states, stepped like displacements), includes external and contact
+// damping, spring–damper damping, gyroscopic coupling and connector states (Maxwell elements: the
 // augmented first-order eigenproblem of DESIGN.md §6); its eigenvalues λ with Im λ > 0 are the
 // oscillatory modes: damped frequency f_d = Im λ / 2π, ζ = −Re λ / |λ|. Real eigenvalues
 // (relaxation, overdamped motions, zero roots of unsupported DOFs) are listed apart.
