@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -117,7 +118,11 @@ void add_curve_command(CLI::App& app) {
       }
     }
     const statics::BearingSetModel model = config::compile_static_case(c);
-    const statics::AxialCurve curve = statics::axial_curve(model, from, to, points);
+    // One bearing is preloaded by an external load: its [load] table is the preload point.
+    const bool single = model.arrangement == statics::Arrangement::single;
+    const statics::LoadCase* preload_point = single && c.has_load ? &c.load_case : nullptr;
+    const statics::AxialCurve curve =
+        statics::axial_curve(model, from, to, points, {}, preload_point);
     if (!o.output.empty()) write_csv(o.output, curve);
 
     if (o.json) {
@@ -145,6 +150,8 @@ void add_curve_command(CLI::App& app) {
                   {"radial_stiffness", curve.radial_stiffness},
                   {"moment_stiffness", curve.moment_stiffness},
                   {"preload_stiffness", stiffness},
+                  {"preload_point_load", std::vector<double>(curve.preload_point_load.data(),
+                                                             curve.preload_point_load.data() + 5)},
                   {"arrangement", statics::arrangement_name(model.arrangement)},
                   {"preload_force", model.preload_force},
                   {"preload_offset", model.preload_offset},
@@ -163,10 +170,19 @@ void add_curve_command(CLI::App& app) {
                          model.spring == statics::SpringMount::none
                              ? std::string()
                              : fmt::format(", spring {:.6g} N/mm", model.spring_stiffness * 1e-3)));
-    fmt::print(
-        "at the preload point: axial {:.6g} N/um, radial {:.6g} N/um, moment {:.6g} N*m/mrad\n",
-        curve.linearised_stiffness * 1e-6, curve.radial_stiffness * 1e-6,
-        curve.moment_stiffness * 1e-3);
+    std::string point = "at the preload point";
+    if (single) {
+      const auto& load = curve.preload_point_load;
+      point = c.has_load ? fmt::format(
+                               "at the preload point ([load]: axial {:.6g} N, radial "
+                               "{:.6g} N)",
+                               load[2], std::hypot(load[0], load[1]))
+                         : "at zero load (no [load] table: a Hertz contact has no stiffness at "
+                           "zero load; give the preload as [load] axial = ...)";
+    }
+    fmt::print("{}: axial {:.6g} N/um, radial {:.6g} N/um, moment {:.6g} N*m/mrad\n", point,
+               curve.linearised_stiffness * 1e-6, curve.radial_stiffness * 1e-6,
+               curve.moment_stiffness * 1e-3);
     if (curve.transitions.empty()) {
       fmt::print("no gapping or snubber contact between {:.6g} N and {:.6g} N\n", from, to);
     } else {

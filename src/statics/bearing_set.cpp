@@ -576,7 +576,7 @@ SetEquilibrium solve(const BearingSetModel& m, const LoadCase& load_case,
 // ---------------------------------------------------------------------------------------------
 
 AxialCurve axial_curve(const BearingSetModel& m, double from, double to, int points,
-                       const SolveSettings& settings) {
+                       const SolveSettings& settings, const LoadCase* preload_point) {
   if (points < 2) throw std::invalid_argument("a curve needs at least 2 points");
   if (all_rollers(m)) {
     throw ComputeError(
@@ -587,9 +587,16 @@ AxialCurve axial_curve(const BearingSetModel& m, double from, double to, int poi
   LoadCase axial;
   axial.fixed = {true, true, false, true, true};
 
-  // Preload point.
+  // Preload point: the set at rest, or one bearing under the load that preloads it.
   {
-    const SetEquilibrium at_rest = solve(m, axial, settings);
+    const LoadCase& operating = preload_point != nullptr ? *preload_point : axial;
+    SetEquilibrium at_rest;
+    try {
+      at_rest = solve(m, operating, settings);
+    } catch (const ComputeError& error) {
+      throw ComputeError(fmt::format("preload point: {}", error.what()));
+    }
+    curve.preload_point_load = operating.load;
     curve.preload_stiffness = at_rest.stiffness;
     curve.linearised_stiffness = at_rest.stiffness(2, 2);
     curve.radial_stiffness = at_rest.stiffness(0, 0);

@@ -197,6 +197,39 @@ TEST(CliCurve, HardPairGappingAndLinearisedStiffness) {
   EXPECT_EQ(snubber_listed, last > 60e-6);
 }
 
+// Issue 14 item 10: one angular-contact bearing is preloaded by an axial load ([load] axial); the
+// curve reports its tangent stiffness there, equal to the closed form of thesis eq. 3.18
+// (statics::axial_preload), not the 0 of an unloaded Hertz contact. Without [load] it says so.
+TEST(CliCurve, SingleBearingStiffnessAtItsAxialPreload) {
+  const std::string bearing =
+      "[bearing]\nname = \"esa\"\ntype = \"angular_contact_ball\"\nelements = 10\n"
+      "element_diameter = \"6.35 mm\"\npitch_diameter = \"24.5 mm\"\ncontact_angle = \"13 deg\"\n"
+      "inner_groove_curvature = 0.52\nouter_groove_curvature = 0.53\n";
+  const std::string loaded =
+      write_case("single_loaded.toml", bearing + "[load]\naxial = \"160 N\"\n");
+  const auto j = json_of(run_cli("curve '" + loaded + "' --from 0 --to '400 N' --points 5 --json"));
+  const auto model = bearing::compile(esa_bearing());
+  const auto closed_form = statics::axial_preload(model, 160.0);
+  ASSERT_GT(closed_form.axial_stiffness, 0.0);
+  EXPECT_NEAR(j["linearised_stiffness"].get<double>() / closed_form.axial_stiffness, 1.0, 1e-9);
+  EXPECT_NEAR(j["preload_point_load"][2].get<double>(), 160.0, 1e-12);
+  // The same number as the slope of the curve itself around 160 N (central difference over
+  // ±10 N; its error for δ ∝ F^{2/3} is (4/54)(10/160)² = 3e-4).
+  const auto around =
+      json_of(run_cli("curve '" + loaded + "' --from '150 N' --to '170 N' --points 3 --json"));
+  const double slope = 20.0 / (around["points"][2]["deflection"].get<double>() -
+                               around["points"][0]["deflection"].get<double>());
+  EXPECT_NEAR(slope / closed_form.axial_stiffness, 1.0, 1e-3);
+  // Text output names the point; without [load] the stiffness is that of zero load, and says so.
+  const auto text = run_cli("curve '" + loaded + "' --from 0 --to '400 N' --points 5");
+  EXPECT_NE(text.out.find("at the preload point ([load]: axial 160 N"), std::string::npos)
+      << text.out;
+  const std::string unloaded = write_case("single_unloaded.toml", bearing);
+  const auto bare = run_cli("curve '" + unloaded + "' --from 0 --to '400 N' --points 5");
+  EXPECT_EQ(bare.exit_code, 0) << bare.err;
+  EXPECT_NE(bare.out.find("at zero load (no [load] table"), std::string::npos) << bare.out;
+}
+
 TEST(CliCurve, SoftPairStiffnessGappingSnubberAndCsv) {
   const std::string csv = (std::filesystem::temp_directory_path() /
                            ("raceway_curve_" + std::to_string(::getpid()) + ".csv"))

@@ -200,6 +200,9 @@ struct AxialCurve {
   double radial_stiffness = 0.0;        ///< ∂Fx/∂x at the preload point [N/m]
   double moment_stiffness = 0.0;        ///< ∂Mx/∂θx at the preload point [N·m/rad]
   Matrix5 preload_stiffness = Matrix5::Zero();
+  /// Load on the shaft at the preload point [N, N·m]: zero for a pair (its preload is internal);
+  /// for one bearing, the operating load it is preloaded with (axial_curve's `preload_point`).
+  Vector5 preload_point_load = Vector5::Zero();
   int total_iterations = 0;
   double max_residual = 0.0;  ///< largest final residual over the points [N]
 };
@@ -208,7 +211,11 @@ struct AxialCurve {
 /// solved outwards from the preload state (continuation). Transitions are located exactly, by
 /// displacement: the shaft position where a bearing's contacts close/open, the snubber gap, or
 /// the spring's free length, and the load there.
+/// `preload_point`: where the stiffness at the preload point is taken. A pair is preloaded by
+/// its own fit or spring, so nullptr (no external load) is its preload point. A single bearing
+/// is preloaded by an external load (an axial preload, a radial load): pass it here — at zero
+/// load a Hertz contact has no stiffness (Q = K δ^{3/2}: dQ/dδ = 1.5 K^{2/3} Q^{1/3} → 0).
 AxialCurve axial_curve(const BearingSetModel& model, double from, double to, int points,
-                       const SolveSettings& settings = {});
+                       const SolveSettings& settings = {}, const LoadCase* preload_point = nullptr);
 
 }  // namespace raceway::statics
