@@ -501,6 +501,7 @@ Case read_case_text(const std::string& text, const std::string& origin,
   offsets.emplace_back();
   velocities.emplace_back();
   int base_bodies = 0;
+  std::vector<std::optional<std::string>> damping_targets;  // `damping_to` per body table
   auto body_tables = root.table_list("body");
   if (body_tables.empty()) {
     throw InputError({origin, 1}, "body", "", "the case has no [[body]] entries",
@@ -532,6 +533,9 @@ Case read_case_text(const std::string& text, const std::string& origin,
       if (body.rotational_damping < 0.0) {
         t.fail("rotational_damping", "must not be negative", "a damping >= 0 in N*m*s/rad");
       }
+      // What the external damping acts against: "ground" (the inertial frame, default) or a
+      // body (on a shaker: the base, so that it damps the motion relative to the housing).
+      damping_targets.push_back(t.optional_string("damping_to"));
       if (auto initial = t.table("initial")) {
         for (int k = 0; k < model::kDofCount; ++k) {
           const std::string key = model::kDofNames[k];
@@ -548,6 +552,7 @@ Case read_case_text(const std::string& text, const std::string& origin,
       }
     } else {
       if (kind == "base") ++base_bodies;
+      damping_targets.emplace_back();
     }
     if (auto speed = t.table("speed")) {
       result.speed_inputs.emplace_back();
@@ -559,6 +564,18 @@ Case read_case_text(const std::string& text, const std::string& origin,
     system.bodies.push_back(std::move(body));
     offsets.push_back(offset);
     velocities.push_back(velocity);
+  }
+
+  // `damping_to` names any body, declared before or after this one (system.bodies[0] is ground).
+  for (size_t i = 0; i < body_tables.size(); ++i) {
+    if (!damping_targets[i]) continue;
+    model::Body& body = system.bodies[i + 1];
+    const int target = bodies.find(body_tables[i], "damping_to", *damping_targets[i]);
+    if (target == static_cast<int>(i + 1)) {
+      body_tables[i].fail("damping_to", "a body cannot be damped relative to itself",
+                          "\"ground\" or the name of another body, e.g. the base body");
+    }
+    body.damping_reference = target;
   }
 
   for (TableReader& t : root.table_list("connector")) {
@@ -678,7 +695,7 @@ toml::table speed_table(const SpeedInput& speed) {
   return t;
 }
 
-toml::table excitation_table(const ExcitationInput& e) {
+toml::table excitation_table(const ExcitationInput& e, double duration) {
   toml::table t{{"type", e.type}, {"direction", e.direction}};
   if (e.type == "sine") {
     t.insert("frequency", e.frequency);
@@ -699,6 +716,10 @@ toml::table excitation_table(const ExcitationInput& e) {
     t.insert("path", e.path);
     if (!e.column.empty()) t.insert("column", e.column);
   }
+  // The start window as applied. A default longer than the run (a short preview of a
+  // low-frequency input: the run is all fade-in) is left out: it reads back as the same default,
+  // where the explicit value would be rejected as longer than the run.
+  if (e.fade_in <= duration) t.insert("fade_in", e.fade_in);
   return t;
 }
 
@@ -746,6 +767,9 @@ toml::table body_table(const Case& c, std::size_t b, bool first) {
     t.insert("polar_inertia", body.polar_inertia);
     t.insert("damping", body.translational_damping);
     t.insert("rotational_damping", body.rotational_damping);
+    if (body.damping_reference > 0) {
+      t.insert("damping_to", s.bodies[static_cast<std::size_t>(body.damping_reference)].name);
+    }
     if (!initial.empty()) t.insert("initial", std::move(initial));
   }
   if (body.speed_profile >= 0) {
@@ -937,7 +961,8 @@ std::string resolved_config(const Case& c) {
 
   // A Case built in code has no excitation table to write back: only its description.
   const bool excitation_known = s.excited && !c.excitation_input.type.empty();
-  if (excitation_known) root.insert("excitation", excitation_table(c.excitation_input));
+  if (excitation_known)
+    root.insert("excitation", excitation_table(c.excitation_input, c.simulation.duration));
 
   std::ostringstream out;
   out << "# Resolved by raceway from " << c.path << "\n"

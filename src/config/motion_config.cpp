@@ -383,7 +383,28 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
   // A misspelt `type` or `direction` is named as such rather than as a missing key.
   table.accept("type");
   table.accept("direction");
+  table.accept("fade_in");
   if (!table.has("type") || !table.has("direction")) table.finish(all_keys);
+  // Start window on the base displacement (base_excitation.hpp), any type: read here, applied
+  // by `start_at_rest` below once the motion (and so its lowest frequency) is known.
+  const std::optional<double> fade_in = table.optional_quantity("fade_in", Dimension::time);
+  if (fade_in && !(*fade_in >= 0.0)) {
+    table.fail("fade_in", "must not be negative",
+               "a time >= 0, e.g. \"0.15 s\" (0 starts in the steady motion)");
+  }
+  if (fade_in && *fade_in > duration) {
+    table.fail("fade_in",
+               fmt::format("the fade-in lasts {} s, longer than the run (simulation.duration = {} "
+                           "s)",
+                           *fade_in, duration),
+               fmt::format("a fade-in <= {} s, or a longer simulation.duration", duration));
+  }
+  // Default: 3/f_min (issue 14: at least 3 periods of the lowest input frequency).
+  const auto start_at_rest = [&](model::BaseExcitation motion, ExcitationInput& input) {
+    const double length = fade_in.value_or(motion.default_fade_in());
+    input.fade_in = length;
+    return motion.with_fade_in(length);
+  };
   const std::string type = table.choice("type", {"sine", "sweep", "random", "file"});
   const std::string direction = table.choice("direction", {"x", "y", "z"});
   const int axis = direction == "x" ? 0 : direction == "y" ? 1 : 2;
@@ -403,7 +424,8 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
     as_read.frequency = frequency;
     as_read.amplitude = amplitude;
     as_read.phase = phase;
-    return {model::BaseExcitation::sine(frequency, amplitude, phase), axis, std::move(as_read)};
+    auto motion = start_at_rest(model::BaseExcitation::sine(frequency, amplitude, phase), as_read);
+    return {std::move(motion), axis, std::move(as_read)};
   }
 
   if (type == "sweep") {
@@ -447,10 +469,12 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
     as_read.stop_frequency = stop;
     as_read.octaves_per_minute = rate;
     as_read.sweep = up ? "up" : "down";
-    return {model::BaseExcitation::sweep(
-                start, stop, rate, up ? model::SweepDirection::up : model::SweepDirection::down,
-                amplitude),
-            axis, std::move(as_read)};
+    auto motion =
+        start_at_rest(model::BaseExcitation::sweep(
+                          start, stop, rate,
+                          up ? model::SweepDirection::up : model::SweepDirection::down, amplitude),
+                      as_read);
+    return {std::move(motion), axis, std::move(as_read)};
   }
 
   if (type == "random") {
@@ -507,9 +531,11 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
     as_read.psd = psd;
     as_read.seed = seed;
     try {
-      return {model::BaseExcitation::random(std::move(frequency), std::move(psd), duration,
-                                            sample_rate, static_cast<std::uint64_t>(seed)),
-              axis, std::move(as_read)};
+      auto motion = start_at_rest(
+          model::BaseExcitation::random(std::move(frequency), std::move(psd), duration, sample_rate,
+                                        static_cast<std::uint64_t>(seed)),
+          as_read);
+      return {std::move(motion), axis, std::move(as_read)};
     } catch (const std::invalid_argument& error) {
       table.fail("type", error.what());
     }
@@ -535,9 +561,11 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
                     length, duration),
         "a record at least as long as the run, or a shorter simulation.duration");
   }
-  return {model::BaseExcitation::samples(std::move(record.time), std::move(record.acceleration),
-                                         std::filesystem::path(path).filename().string()),
-          axis, std::move(as_read)};
+  auto motion = start_at_rest(
+      model::BaseExcitation::samples(std::move(record.time), std::move(record.acceleration),
+                                     std::filesystem::path(path).filename().string()),
+      as_read);
+  return {std::move(motion), axis, std::move(as_read)};
 }
 
 }  // namespace raceway::config

@@ -27,9 +27,55 @@ constexpr double two_pi = 2.0 * std::numbers::pi;
 constexpr double max_sweep_epsilon = 0.01;
 // Random: at least this many grid samples per period of the highest PSD frequency.
 constexpr double min_samples_per_period = 8.0;
-// Random: at least this many spectral lines inside the PSD band (period ≥ lines/bandwidth), so
-// that the sum of random-phase lines is close to Gaussian even for a short run.
-constexpr double min_lines_in_band = 100.0;
+// Random: a frame (one random-phase multisine period) holds at least this many spectral lines
+// inside the PSD band, so that each frame is close to Gaussian (central limit theorem).
+constexpr double min_lines_in_band = 1000.0;
+// Random: consecutive frames are crossfaded over T_c ≥ this many periods of the lowest PSD
+// frequency, so that the crossfade terms stay small there: |w'| ≤ (π/2)(15/8)/T_c, and
+// 2|w'|/ω_low ≤ 4 % of a, |w'|/ω_low ≤ 2 % of v at f_low (ω_low = 2π f_low, T_c = 24/f_low).
+constexpr double crossfade_low_periods = 24.0;
+// Random: a frame lasts at least this many crossfades, so that 7/8 of the time one frame alone
+// plays: its line amplitudes are deterministic, and only the crossfades (two independent frames
+// mixed) add the scatter of a truly random record to the realised PSD.
+constexpr double frames_per_crossfade = 8.0;
+
+// Lowest frequency at which the table is non-zero: the start of its first positive segment.
+double lowest_positive_frequency(const AccelerationPsd& psd) {
+  const auto& f = psd.frequency();
+  const auto& v = psd.values();
+  for (std::size_t k = 0; k + 1 < f.size(); ++k) {
+    if (v[k] > 0.0 && v[k + 1] > 0.0) return f[k];
+  }
+  return f.front();
+}
+
+// Crossfade length C in grid samples of step h for a table whose lowest frequency is f_low.
+std::size_t crossfade_samples_for(double f_low, double step) {
+  const double samples = std::ceil(crossfade_low_periods / f_low / step - 1e-9);
+  if (!(samples < 1e15)) return std::numeric_limits<std::size_t>::max() / 16;
+  return std::max<std::size_t>(static_cast<std::size_t>(samples), 2);
+}
+
+// Frame length N_f in grid samples (before rounding to a fast FFT size): ≥ 8 crossfades and
+// ≥ 1000 lines in the band [f_low, f_high].
+std::size_t frame_samples_for(double f_low, double f_high, double step) {
+  const double crossfade = static_cast<double>(crossfade_samples_for(f_low, step));
+  const double lines = std::ceil(min_lines_in_band / std::max(f_high - f_low, 1e-300) / step);
+  const double samples = std::max(frames_per_crossfade * crossfade, lines);
+  if (!(samples < 1e15)) return std::numeric_limits<std::size_t>::max();
+  return std::max<std::size_t>(static_cast<std::size_t>(samples), 16);
+}
+
+// Quintic smoothstep S(x) = x³(10 − 15x + 6x²) on [0, 1] and its first two derivatives: S(0) = 0,
+// S(1) = 1, S' = S'' = 0 at both ends (the lowest-order C² ramp).
+struct Ramp {
+  double value, slope, curvature;
+};
+Ramp smoothstep(double x) {
+  const double x2 = x * x;
+  return {x2 * x * (10.0 + x * (-15.0 + 6.0 * x)), 30.0 * x2 * (1.0 - x) * (1.0 - x),
+          60.0 * x * (1.0 - x) * (1.0 - 2.0 * x)};
+}
 
 // FFTW's planner is not thread-safe (execution is); plan creation and destruction hold the
 // program-wide planner lock shared with the signal layer (raceway/core/fftw_lock.hpp).
@@ -140,15 +186,15 @@ struct BaseExcitation::RandomGrid {
   explicit RandomGrid(AccelerationPsd table) : psd(std::move(table)) {}
   AccelerationPsd psd;
   std::uint64_t seed = 0;
-  double duration = 0.0;     // run duration the synthesis was made for [s]
-  double sample_rate = 0.0;  // run output rate [Hz]
-  std::size_t count = 0;     // N grid samples per period
-  double step = 0.0;         // h [s]
-  double inv_step = 0.0;     // 1/h [1/s]
-  double period = 0.0;       // T_p = N h [s]
-  double inv_period = 0.0;   // 1/T_p [1/s]
+  double duration = 0.0;          // time the grid covers (the run plus one crossfade) [s]
+  double sample_rate = 0.0;       // run output rate [Hz]
+  std::size_t count = 0;          // grid intervals M: points cover [0, M h]
+  std::size_t frame_samples = 0;  // N_f grid samples per frame (one multisine period)
+  double step = 0.0;              // h [s]
+  double inv_step = 0.0;          // 1/h [1/s]
+  double frame_period = 0.0;      // T_f = N_f h [s]
   double realised_rms = 0.0;
-  std::vector<Point> points;  // (N + 1); points[N] = points[0] (periodic)
+  std::vector<Point> points;  // (M + 1)
 };
 
 struct BaseExcitation::SampledRecord {
@@ -162,8 +208,9 @@ struct BaseExcitation::SampledRecord {
   bool uniform = false;           // constant spacing: direct index instead of binary search
   double step = 0.0;              // spacing when uniform [s]
   double inv_step = 0.0;
-  double rms = 0.0;           // RMS of the mean-removed record [m/s^2]
-  double removed_mean = 0.0;  // mean acceleration removed [m/s^2]
+  double rms = 0.0;                     // RMS of the mean-removed record [m/s^2]
+  double removed_mean = 0.0;            // mean acceleration removed [m/s^2]
+  double displacement_frequency = 0.0;  // rms(v)/(2π rms(d)) over the samples [Hz]
   std::string label;
 };
 
@@ -230,11 +277,13 @@ BaseExcitation BaseExcitation::sweep(double start_hz, double stop_hz, double oct
 std::size_t BaseExcitation::random_sample_count(double psd_low_hz, double psd_high_hz,
                                                 double duration, double sample_rate) {
   const double step = grid_step_for(psd_high_hz, sample_rate);
-  const double period = std::max(duration, min_lines_in_band / (psd_high_hz - psd_low_hz));
-  const double samples = std::ceil(period / step - 1e-9);
-  // Saturate far above max_random_samples rather than overflow.
+  const std::size_t frame = frame_samples_for(psd_low_hz, psd_high_hz, step);
+  if (frame > max_random_samples) return frame;
+  // The grid covers [0, duration + one crossfade], plus the frame being synthesised.
+  const double samples = std::ceil(duration / step - 1e-9) +
+                         static_cast<double>(crossfade_samples_for(psd_low_hz, step));
   if (!(samples < 1e15)) return std::numeric_limits<std::size_t>::max();
-  return smooth_even_at_least(std::max<std::size_t>(static_cast<std::size_t>(samples), 16));
+  return static_cast<std::size_t>(samples) + smooth_even_at_least(frame);
 }
 
 BaseExcitation BaseExcitation::random(std::vector<double> psd_frequency_hz,
@@ -247,7 +296,7 @@ BaseExcitation BaseExcitation::random(std::vector<double> psd_frequency_hz,
   if (!std::isfinite(sample_rate) || !(sample_rate > 0.0)) {
     throw std::invalid_argument("BaseExcitation::random: sample_rate must be > 0");
   }
-  const double low = psd.frequency().front();
+  const double low = lowest_positive_frequency(psd);
   const double high = psd.frequency().back();
   if (!(high < 0.5 * sample_rate)) {
     throw std::invalid_argument(fmt::format(
@@ -255,40 +304,58 @@ BaseExcitation BaseExcitation::random(std::vector<double> psd_frequency_hz,
         "of sample_rate {} Hz",
         high, 0.5 * sample_rate, sample_rate));
   }
-  const std::size_t n = random_sample_count(low, high, duration, sample_rate);
-  if (n > max_random_samples) {
+  const std::size_t needed = random_sample_count(low, high, duration, sample_rate);
+  if (needed > max_random_samples) {
     throw std::invalid_argument(
-        fmt::format("BaseExcitation::random: {} grid samples needed, more than the limit {}", n,
-                    max_random_samples));
+        fmt::format("BaseExcitation::random: {} grid samples needed, more than the limit {}",
+                    needed, max_random_samples));
   }
 
   auto grid = std::make_shared<RandomGrid>(std::move(psd));
   grid->seed = seed;
-  grid->duration = duration;
   grid->sample_rate = sample_rate;
-  grid->count = n;
   grid->step = grid_step_for(high, sample_rate);
   grid->inv_step = 1.0 / grid->step;
-  grid->period = static_cast<double>(n) * grid->step;
-  grid->inv_period = 1.0 / grid->period;
+  // Frame: N_f samples (even, 2-3-5 smooth for the FFT), crossfade C samples, a new frame every
+  // L = N_f − C samples. Nothing here depends on the duration, so a longer run only appends
+  // frames (issue 14 item 2).
+  const std::size_t frame = smooth_even_at_least(frame_samples_for(low, high, grid->step));
+  const std::size_t crossfade = crossfade_samples_for(low, grid->step);
+  const std::size_t hop = frame - crossfade;
+  grid->frame_samples = frame;
+  grid->frame_period = static_cast<double>(frame) * grid->step;
+  // Grid over [0, duration + C]: the integrator may evaluate a little past the end.
+  const std::size_t count =
+      static_cast<std::size_t>(std::ceil(duration * grid->inv_step - 1e-9)) + crossfade;
+  grid->count = count;
+  grid->duration = static_cast<double>(count) * grid->step;
+  grid->points.assign(count + 1, {0.0, 0.0, 0.0});
 
-  // Lines f_j = j Δf, Δf = 1/T_p, j = 1 … N/2 − 1 (no DC, no Nyquist line). A phase is drawn for
-  // every line in order, so the sequence depends only on the seed and N. Complex amplitude
-  // X_j = ½·√(2 S(f_j) Δf)·e^{iθ_j}, so that the inverse real FFT
-  // x_n = Σ_k X_k e^{2πikn/N} (FFTW c2r, unnormalised) gives Σ_j √(2SΔf) cos(2πf_j t_n + θ_j).
-  const std::size_t half = n / 2;
-  const double line_spacing = grid->inv_period;
-  std::mt19937_64 generator(seed);
+  // Time-domain randomisation (overlap-add of independent random-phase frames, as digital
+  // shaker controllers synthesise random drives; Smallwood & Paez 1993). Frame k is a periodic
+  // multisine p_k of period T_f with lines f_j = j/T_f, j = 1 … N_f/2 − 1, amplitudes
+  // √(2 S(f_j) Δf) and phases θ_jk from mt19937_64 seeded by (seed, k). It plays on
+  // [kL − C, (k+1)L] (one period, N_f = L + C samples) with the weight w_k rising as
+  // sin(π/2·S(x)) over its first C samples, 1 in between, and falling as cos(π/2·S(x)) over its
+  // last C, where frame k+1 rises (S the quintic smoothstep, x the position in the crossfade).
+  // sin² + cos² = 1: the variance, and the PSD, are those of one frame at every t; w is C² with
+  // w' = w'' = 0 at the crossfade ends, so the sum is C².
+  // The displacement is the primary signal, d = Σ w_k d_k, and v, a are its exact derivatives:
+  //   v = Σ (w_k v_k + w_k' d_k),   a = Σ (w_k a_k + 2 w_k' v_k + w_k'' d_k),
+  // with d_k, v_k, a_k the exact integrals of frame k (its spectrum divided by −ω² and iω).
+  // d has no line below the table's lowest frequency: an ideal high-pass on the synthesised
+  // displacement, so the table stays near its mean for any duration (no drift).
+  const std::size_t half = frame / 2;
+  const double line_spacing = 1.0 / grid->frame_period;
   std::vector<std::complex<double>> lines(half + 1, {0.0, 0.0});
+  std::vector<double> amplitude(half + 1, 0.0);
   for (std::size_t j = 1; j < half; ++j) {
-    const double theta = two_pi * uniform01(generator);
-    const double s = grid->psd.value(static_cast<double>(j) * line_spacing);
-    if (s > 0.0) lines[j] = std::polar(std::sqrt(0.5 * s * line_spacing), theta);
+    const double sj = grid->psd.value(static_cast<double>(j) * line_spacing);
+    amplitude[j] = sj > 0.0 ? std::sqrt(0.5 * sj * line_spacing) : 0.0;
   }
 
-  // Three inverse transforms: a from X, v from X/(iω), d from −X/ω² (exact integrals).
   // RAII for the FFTW buffers and plan, so that nothing leaks if an allocation throws.
-  const std::unique_ptr<double, decltype(&fftw_free)> out(fftw_alloc_real(n), &fftw_free);
+  const std::unique_ptr<double, decltype(&fftw_free)> out(fftw_alloc_real(frame), &fftw_free);
   const std::unique_ptr<fftw_complex, decltype(&fftw_free)> spectrum(fftw_alloc_complex(half + 1),
                                                                      &fftw_free);
   if (out == nullptr || spectrum == nullptr) throw std::bad_alloc();
@@ -300,30 +367,80 @@ BaseExcitation BaseExcitation::random(std::vector<double> psd_frequency_hz,
                                                                                  destroy_plan);
   {
     std::lock_guard<std::mutex> lock(fftw_planner_mutex());
-    plan.reset(fftw_plan_dft_c2r_1d(static_cast<int>(n), spectrum.get(), out.get(), FFTW_ESTIMATE));
+    plan.reset(
+        fftw_plan_dft_c2r_1d(static_cast<int>(frame), spectrum.get(), out.get(), FFTW_ESTIMATE));
   }
   if (plan == nullptr) throw std::runtime_error("BaseExcitation::random: FFTW planning failed");
-  grid->points.resize(n + 1);
-  for (int quantity = 0; quantity < 3; ++quantity) {
-    for (std::size_t j = 0; j <= half; ++j) {
-      const double omega = two_pi * static_cast<double>(j) * line_spacing;
-      std::complex<double> x = lines[j];
-      if (j > 0 && quantity == 1) x /= std::complex<double>(0.0, omega);
-      if (j > 0 && quantity == 2) x /= -(omega * omega);
-      spectrum.get()[j][0] = x.real();
-      spectrum.get()[j][1] = x.imag();
+
+  std::vector<RandomGrid::Point> framed(frame);  // d_k, v_k, a_k of one frame
+  const double inv_crossfade_time = 1.0 / (static_cast<double>(crossfade) * grid->step);
+  const double quarter_turn = 0.5 * std::numbers::pi;
+  const std::size_t frames = count / hop + 1;
+  for (std::size_t k = 0; k < frames; ++k) {
+    // Phases of frame k: a generator of its own, seeded by (seed, k) through seed_seq (whose
+    // algorithm is fixed by the standard), drawn for every line in order.
+    std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                           static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k >> 32)};
+    std::mt19937_64 generator(sequence);
+    for (std::size_t j = 1; j < half; ++j) {
+      const double theta = two_pi * uniform01(generator);
+      lines[j] = std::polar(amplitude[j], theta);
     }
-    fftw_execute(plan.get());  // c2r overwrites `spectrum`; it is refilled for each quantity
-    for (std::size_t i = 0; i < n; ++i) {
+    // Three inverse transforms: a from X, v from X/(iω), d from −X/ω² (exact integrals). X_j =
+    // ½√(2SΔf)e^{iθ}, so the unnormalised c2r gives Σ_j √(2SΔf) cos(2πf_j t + θ_j).
+    for (int quantity = 0; quantity < 3; ++quantity) {
+      for (std::size_t j = 0; j <= half; ++j) {
+        const double omega = two_pi * static_cast<double>(j) * line_spacing;
+        std::complex<double> x = lines[j];
+        if (j > 0 && quantity == 1) x /= std::complex<double>(0.0, omega);
+        if (j > 0 && quantity == 2) x /= -(omega * omega);
+        spectrum.get()[j][0] = x.real();
+        spectrum.get()[j][1] = x.imag();
+      }
+      fftw_execute(plan.get());  // c2r overwrites `spectrum`; it is refilled for each quantity
+      for (std::size_t i = 0; i < frame; ++i) {
+        auto& p = framed[i];
+        (quantity == 0   ? p.acceleration
+         : quantity == 1 ? p.velocity
+                         : p.displacement) = out.get()[i];
+      }
+    }
+    // Add w_k p_k over the frame's span [kL − C, (k+1)L) ∩ [0, M] (frame 0 rises before t = 0).
+    const std::size_t begin = k == 0 ? 0 : k * hop - crossfade;
+    const std::size_t end = std::min(count + 1, (k + 1) * hop);
+    for (std::size_t i = begin; i < end; ++i) {
+      double w = 1.0, dw = 0.0, ddw = 0.0;
+      const bool rising = k > 0 && i < k * hop;
+      const bool falling = i >= (k + 1) * hop - crossfade;
+      if (rising || falling) {
+        const std::size_t start = rising ? k * hop - crossfade : (k + 1) * hop - crossfade;
+        const Ramp r = smoothstep(static_cast<double>(i - start) / static_cast<double>(crossfade));
+        // φ = (π/2) S(x), x = (t − t_start)/T_c; w = sin φ (rising) or cos φ (falling).
+        const double phi = quarter_turn * r.value;
+        const double dphi = quarter_turn * r.slope * inv_crossfade_time;
+        const double ddphi = quarter_turn * r.curvature * inv_crossfade_time * inv_crossfade_time;
+        const double sp = std::sin(phi), cp = std::cos(phi);
+        if (rising) {
+          w = sp;
+          dw = cp * dphi;
+          ddw = -sp * dphi * dphi + cp * ddphi;
+        } else {
+          w = cp;
+          dw = -sp * dphi;
+          ddw = -cp * dphi * dphi - sp * ddphi;
+        }
+      }
+      const auto& f = framed[i % frame];
       auto& p = grid->points[i];
-      (quantity == 0 ? p.acceleration : quantity == 1 ? p.velocity : p.displacement) = out.get()[i];
+      p.displacement += w * f.displacement;
+      p.velocity += w * f.velocity + dw * f.displacement;
+      p.acceleration += w * f.acceleration + 2.0 * dw * f.velocity + ddw * f.displacement;
     }
   }
-  grid->points[n] = grid->points[0];
 
   // Realised RMS over the grid samples the run covers, [0, duration).
   const std::size_t covered =
-      std::min(n, static_cast<std::size_t>(std::ceil(duration * grid->inv_step - 1e-9)));
+      std::min(count, static_cast<std::size_t>(std::ceil(duration * grid->inv_step - 1e-9)));
   double sum_squares = 0.0;
   for (std::size_t i = 0; i < covered; ++i) {
     sum_squares += grid->points[i].acceleration * grid->points[i].acceleration;
@@ -434,6 +551,32 @@ BaseExcitation BaseExcitation::samples(std::vector<double> time, std::vector<dou
   const double mean_d = integral_d / length;
   for (auto& s : segments) s.displacement -= mean_d;
   record->rms = std::sqrt(sum_squares / length);
+  // Frequency that carries the displacement, f_d = rms(v)/(2π rms(d)) (trapezoid on the sample
+  // values): exactly f for a sine record; for a flat 20–2000 Hz acceleration PSD it is
+  // √(∫f⁻² df/∫f⁻⁴ df) = 34.5 Hz. It stands for the record's lowest frequency in the default
+  // fade-in (a record has no table to read f_min from).
+  {
+    double v2 = 0.0, d2 = 0.0;
+    for (size_t i = 0; i + 1 < n; ++i) {
+      const double hi = h[i];
+      const auto& s0 = segments[i];
+      // End values of segment i: the start values of i + 1, or the integrals for the last.
+      const double v1 =
+          i + 2 < n ? segments[i + 1].velocity
+                    : s0.velocity +
+                          hi * (s0.c0 + hi * (s0.c1 / 2.0 + hi * (s0.c2 / 3.0 + hi * s0.c3 / 4.0)));
+      const double d1 =
+          i + 2 < n
+              ? segments[i + 1].displacement
+              : s0.displacement +
+                    hi * (s0.velocity +
+                          hi * (s0.c0 / 2.0 +
+                                hi * (s0.c1 / 6.0 + hi * (s0.c2 / 12.0 + hi * s0.c3 / 20.0))));
+      v2 += 0.5 * hi * (s0.velocity * s0.velocity + v1 * v1);
+      d2 += 0.5 * hi * (s0.displacement * s0.displacement + d1 * d1);
+    }
+    record->displacement_frequency = d2 > 0.0 ? std::sqrt(v2 / d2) / two_pi : 0.0;
+  }
 
   // Uniform spacing (within 1e-6 of a step at every sample): direct index in at().
   const double step = length / static_cast<double>(n - 1);
@@ -456,6 +599,25 @@ BaseExcitation BaseExcitation::samples(std::vector<double> time, std::vector<dou
 // Evaluation (hot path)
 
 BaseMotion BaseExcitation::at(double t) const {
+  if (fade_in_ > 0.0 && t < fade_in_) return faded_at(t);
+  return steady_at(t);
+}
+
+BaseMotion BaseExcitation::faded_at(double t) const {
+  // Start window on the displacement (see the header): d_w = w d, v_w = w v + w' d,
+  // a_w = w a + 2 w' v + w'' d with w = S(t/T_w), the quintic smoothstep; w = w' = w'' = 0 at
+  // t = 0, so the table starts at rest, and w = 1, w' = w'' = 0 at T_w, so it joins the steady
+  // motion with d, v, a continuous (C² displacement).
+  if (!(t > 0.0)) return {0.0, 0.0, 0.0};
+  const BaseMotion m = steady_at(t);
+  const double inverse = 1.0 / fade_in_;
+  const Ramp r = smoothstep(t * inverse);
+  const double w = r.value, dw = r.slope * inverse, ddw = r.curvature * inverse * inverse;
+  return {w * m.acceleration + 2.0 * dw * m.velocity + ddw * m.displacement,
+          w * m.velocity + dw * m.displacement, w * m.displacement};
+}
+
+BaseMotion BaseExcitation::steady_at(double t) const {
   switch (kind_) {
     case ExcitationKind::none: return {0.0, 0.0, 0.0};
     case ExcitationKind::sine: {
@@ -487,9 +649,10 @@ BaseMotion BaseExcitation::at(double t) const {
 
 BaseMotion BaseExcitation::random_at(double t) const {
   const RandomGrid& g = *random_;
-  // Periodic: wrap into [0, T_p), then grid interval i and local coordinate s ∈ [0, 1].
-  const double wrapped = t - g.period * std::floor(t * g.inv_period);
-  const double u = std::max(0.0, wrapped * g.inv_step);
+  // Grid interval i and local coordinate s ∈ [0, 1]; the motion starts at t = 0 (before it the
+  // table rests) and is held at the grid's end (one crossfade past the run).
+  if (!(t >= 0.0)) return {0.0, 0.0, 0.0};
+  const double u = std::min(t * g.inv_step, static_cast<double>(g.count));
   const std::size_t i = std::min(static_cast<std::size_t>(u), g.count - 1);
   const double s = u - static_cast<double>(i);
   const auto& p0 = g.points[i];
@@ -566,7 +729,7 @@ const AccelerationPsd* BaseExcitation::psd() const {
 }
 
 double BaseExcitation::random_period() const {
-  return kind_ == ExcitationKind::random ? random_->period : 0.0;
+  return kind_ == ExcitationKind::random ? random_->frame_period : 0.0;
 }
 
 double BaseExcitation::random_grid_step() const {
@@ -574,6 +737,40 @@ double BaseExcitation::random_grid_step() const {
 }
 
 std::string BaseExcitation::description() const {
+  std::string text = steady_description();
+  if (fade_in_ > 0.0) text += fmt::format(", fade-in {:.6g} s", fade_in_);
+  return text;
+}
+
+BaseExcitation BaseExcitation::with_fade_in(double seconds) const {
+  if (!std::isfinite(seconds) || seconds < 0.0) {
+    throw std::invalid_argument("BaseExcitation::with_fade_in: the fade-in must be >= 0 s");
+  }
+  BaseExcitation e = *this;
+  e.fade_in_ = kind_ == ExcitationKind::none ? 0.0 : seconds;
+  return e;
+}
+
+double BaseExcitation::lowest_frequency() const {
+  switch (kind_) {
+    case ExcitationKind::none: return 0.0;
+    case ExcitationKind::sine: return omega_ / two_pi;
+    case ExcitationKind::sweep: {
+      const double start = omega_ / two_pi;
+      return std::min(start, start * std::exp(beta_ * duration_));
+    }
+    case ExcitationKind::random: return lowest_positive_frequency(random_->psd);
+    case ExcitationKind::samples: return record_->displacement_frequency;
+  }
+  return 0.0;
+}
+
+double BaseExcitation::default_fade_in() const {
+  const double f = lowest_frequency();
+  return f > 0.0 ? default_fade_in_periods / f : 0.0;
+}
+
+std::string BaseExcitation::steady_description() const {
   switch (kind_) {
     case ExcitationKind::none: return "none";
     case ExcitationKind::sine:

@@ -405,19 +405,28 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
     add_point_force(system.bodies[e.body_b], e.position_b, on_b, data.force);
   }
 
-  // Gravity and external viscous damping (to ground) of rigid bodies.
+  // Gravity and external viscous damping of rigid bodies, −c (q̇ − q̇_ref) with q̇_ref the
+  // velocity of the body the damping acts against (ground: 0; the base: the shaker table's).
   for (const Body& body : system.bodies) {
     if (body.kind != BodyKind::rigid) continue;
+    Vec5 reference_velocity{};
+    if (include_time_loads && body.damping_reference > 0) {
+      Vec5 reference_displacement{};
+      body_motion(system, body.damping_reference, t, q, v, reference_displacement,
+                  reference_velocity);
+    }
     for (int k = 0; k < 3; ++k) {
       const int index = body.state_index[k];
       if (index < 0) continue;
       data.force[index] += body.mass * system.gravity[k];
-      if (include_time_loads) data.force[index] -= body.translational_damping * v[index];
+      if (include_time_loads)
+        data.force[index] -= body.translational_damping * (v[index] - reference_velocity[k]);
     }
     if (!include_time_loads) continue;
     for (int k = 3; k < kDofCount; ++k) {
       const int index = body.state_index[k];
-      if (index >= 0) data.force[index] -= body.rotational_damping * v[index];
+      if (index >= 0)
+        data.force[index] -= body.rotational_damping * (v[index] - reference_velocity[k]);
     }
   }
 
@@ -445,6 +454,37 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
         break;
     }
   }
+}
+
+bool start_with_base(const System& system, double t0, std::vector<double>& y) {
+  if (!system.excited) return false;
+  const BaseMotion m = system.excitation.at(t0);
+  if (m.displacement == 0.0 && m.velocity == 0.0) return false;
+  // A rigid body tied to ground would be loaded by moving it with the base: then start as is.
+  const auto grounded = [&](int a, int b) {
+    const BodyKind ka = system.bodies[a].kind, kb = system.bodies[b].kind;
+    return (ka == BodyKind::ground && kb == BodyKind::rigid) ||
+           (kb == BodyKind::ground && ka == BodyKind::rigid);
+  };
+  for (const auto& c : system.bearings)
+    if (grounded(c.inner_body, c.outer_body)) return false;
+  for (const auto& c : system.springs)
+    if (grounded(c.body_a, c.body_b)) return false;
+  for (const auto& c : system.gaps)
+    if (grounded(c.body_a, c.body_b)) return false;
+  for (const auto& c : system.maxwells)
+    if (grounded(c.body_a, c.body_b)) return false;
+  const int n = system.dof_count;
+  const int axis = system.excitation_axis;
+  bool moved = false;
+  for (const Body& body : system.bodies) {
+    const int index = body.kind == BodyKind::rigid ? body.state_index[axis] : -1;
+    if (index < 0) continue;
+    y[static_cast<size_t>(index)] += m.displacement;
+    y[static_cast<size_t>(n + index)] += m.velocity;
+    moved = true;
+  }
+  return moved;
 }
 
 bool rhs(const System& system, SystemData& data, double t, const double* y, double* ydot) {

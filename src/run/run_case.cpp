@@ -276,6 +276,8 @@ CaseRun::CaseRun(const config::Case& c) : case_(&c), data_(model::make_data(c.sy
     initial_[static_cast<size_t>(i)] += c.initial_offset[static_cast<size_t>(i)];
     initial_[static_cast<size_t>(n + i)] = c.initial_velocity[static_cast<size_t>(i)];
   }
+  // Equilibrium relative to the base at t = 0 (a no-op with the default start window).
+  model::start_with_base(c.system, 0.0, initial_);
   recorder_ = make_recorder(c.system);
 }
 

@@ -96,6 +96,33 @@ TEST(MotionConfig, SpeedProfileErrors) {
                "body.speed.speed", 3, "element 2");
 }
 
+// ----- fade_in (issue 14 item 1) ------------------------------------------------------------
+
+TEST(MotionConfig, FadeInDefaultsToThreeLowestPeriodsAndIsSettable) {
+  const std::string random =
+      "type = \"random\"\ndirection = \"z\"\npsd_frequency = [20, 2000]\n"
+      "psd = [\"0.04 g^2/Hz\", \"0.04 g^2/Hz\"]\n";
+  const ExcitationSpec by_default = excitation(random);
+  EXPECT_NEAR(by_default.excitation.fade_in(), 3.0 / 20.0, 1e-15);
+  EXPECT_NEAR(by_default.input.fade_in, 3.0 / 20.0, 1e-15);  // written back by resolved_config
+  const ExcitationSpec sweep = excitation(
+      "type = \"sweep\"\ndirection = \"z\"\nstart_frequency = \"2 kHz\"\n"
+      "stop_frequency = \"50 Hz\"\noctaves_per_minute = 2\namplitude = \"1 g\"");
+  EXPECT_NEAR(sweep.excitation.fade_in(), 3.0 / 50.0, 1e-15);  // f_min of a down sweep: its end
+  EXPECT_NEAR(excitation(random + "fade_in = \"0.5 s\"").excitation.fade_in(), 0.5, 1e-15);
+  const ExcitationSpec off = excitation(random + "fade_in = 0");
+  EXPECT_EQ(off.excitation.fade_in(), 0.0);
+  EXPECT_NE(off.excitation.at(0.0).displacement, 0.0);  // the steady motion from t = 0
+  expect_error(error_of([&] { excitation(random + "fade_in = \"-1 ms\""); }), "excitation.fade_in",
+               5, "must not be negative");
+  expect_error(error_of([&] { excitation(random + "fade_in = \"2 s\""); }), "excitation.fade_in", 5,
+               "longer than the run (simulation.duration = 1 s)");
+  expect_error(error_of([&] { excitation(random + "fade_in = \"2 m\""); }), "excitation.fade_in", 5,
+               "");
+  expect_error(error_of([&] { excitation(random + "fadein = 0"); }), "excitation.fadein", 5,
+               "fade_in");
+}
+
 // ----- sine and sweep ------------------------------------------------------------------------
 
 TEST(MotionConfig, SineAndSweepReadUnits) {
@@ -103,7 +130,11 @@ TEST(MotionConfig, SineAndSweepReadUnits) {
       "type = \"sine\"\ndirection = \"z\"\nfrequency = \"0.12 kHz\"\namplitude = \"2 g\"\n"
       "phase = \"90 deg\"");
   EXPECT_EQ(sine.axis, 2);
-  EXPECT_NEAR(sine.excitation.at(0.0).acceleration, 2.0 * kG, 1e-12);  // sin(90°)
+  // The default fade-in (3/120 Hz = 25 ms) starts the base at rest; at t = 25 ms (3 periods)
+  // the steady motion has its sin(90°) value again.
+  EXPECT_EQ(sine.excitation.at(0.0).acceleration, 0.0);
+  EXPECT_NEAR(sine.excitation.fade_in(), 0.025, 1e-15);
+  EXPECT_NEAR(sine.excitation.at(0.025).acceleration, 2.0 * kG, 1e-9);  // sin(90°)
   EXPECT_EQ(sine.excitation.kind(), model::ExcitationKind::sine);
 
   const ExcitationSpec up = excitation(
@@ -244,8 +275,11 @@ class MotionConfigFile : public ::testing::Test {
   void write(const std::string& name, const std::string& text) const {
     std::ofstream(dir_ / name) << text;
   }
+  // These tests read records: the steady motion from t = 0 (no start window, `fade_in = 0`; the
+  // window is tested in FadeInDefaultsToThreeLowestPeriodsAndIsSettable).
   ExcitationSpec read(const std::string& keys, double duration = 0.05) const {
-    return excitation("type = \"file\"\ndirection = \"z\"\n" + keys, case_file_, duration);
+    return excitation("type = \"file\"\ndirection = \"z\"\n" + keys + "\nfade_in = 0", case_file_,
+                      duration);
   }
   InputError error(const std::string& keys, double duration = 0.05) const {
     return error_of([&] { read(keys, duration); });

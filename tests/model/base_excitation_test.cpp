@@ -224,6 +224,10 @@ std::vector<double> welch(const std::vector<double>& x, double sample_rate, size
   return psd;
 }
 
+std::vector<double> welch_psd(const std::vector<double>& x, double fs, size_t segment) {
+  return welch(x, fs, segment);
+}
+
 // A test-specification shaped PSD: +6 dB/oct from 20 to 80 Hz, flat to 350 Hz, falling to
 // 1000 Hz; 32 s at 4096 Hz output. Built once (about 0.1 s).
 struct RandomCase {
@@ -272,7 +276,11 @@ TEST(BaseExcitation, RandomRmsMatchesPsdIntegral) {
   EXPECT_NEAR(c.excitation.realised_rms() / expected, 1.0, 0.03);
   EXPECT_NEAR(mean, 0.0, 0.02 * expected);
   EXPECT_NE(c.excitation.description().find("random 20–1000 Hz"), std::string::npos);
-  EXPECT_GE(c.excitation.random_period(), c.duration);
+  // Block-wise synthesis (issue 14 item 2): the frame lasts ≥ 64 periods of the lowest PSD
+  // frequency (64/20 Hz = 3.2 s) whatever the duration, and holds ≥ 1000 lines in the band.
+  EXPECT_GE(c.excitation.random_period(), 64.0 / 20.0);
+  EXPECT_LT(c.excitation.random_period(), c.duration);
+  EXPECT_GE(c.excitation.random_period() * (1000.0 - 20.0), 1000.0);
 }
 
 TEST(BaseExcitation, RandomPsdMatchesTable) {
@@ -349,27 +357,170 @@ TEST(BaseExcitation, RandomIsReproducibleBySeed) {
   EXPECT_EQ(differing, 2000u);
 }
 
-TEST(BaseExcitation, RandomIntegralsAreConsistentAndPeriodic) {
+TEST(BaseExcitation, RandomIntegralsAreConsistent) {
   const RandomCase& c = random_case();
   const BaseExcitation& e = c.excitation;
   // The quintic Hermite is differentiated analytically, so d' = v and v' = a hold to the
-  // finite-difference error. Scales: a RMS; v RMS ~ a RMS / (2π·80 Hz).
+  // finite-difference error; the overlap-add makes v and a the exact derivatives of d on the
+  // grid, so this holds across the frame crossfades too. Scales: a RMS; v RMS ~ a RMS/(2π·80 Hz).
   const double a_rms = e.realised_rms();
   const double v_scale = a_rms / (2.0 * kPi * 80.0);
   for (int i = 0; i < 40; ++i) {
     const double t = 0.7919 * i + 1.3e-5;  // not on grid points
     expect_consistent(e, t, 1e-8, v_scale, a_rms);
   }
-  // Periodic with T_p: the motion at t and t + T_p agrees to rounding of the wrapped time.
-  const double period = e.random_period();
-  for (double t : {0.1234, 5.5, 17.0}) {
-    EXPECT_NEAR(e.at(t + period).acceleration, e.at(t).acceleration, 1e-9 * a_rms);
-    EXPECT_NEAR(e.at(t - period).velocity, e.at(t).velocity, 1e-9 * v_scale);
-  }
+  // At rest before t = 0.
+  EXPECT_EQ(e.at(-0.1).displacement, 0.0);
   // Output samples fall on grid points (h divides 1/sample_rate).
   const double ratio = (1.0 / c.sample_rate) / e.random_grid_step();
   EXPECT_NEAR(ratio, std::round(ratio), 1e-9);
   EXPECT_GE(1.0 / (e.random_grid_step() * 1000.0), 8.0);  // ≥ 8 samples per period at 1 kHz
+}
+
+// Issue 14 item 2: the same seed gives the same motion over the common span, whatever the
+// duration (a 0.5 s preview is the start of the 5 s run), because frames do not depend on it.
+TEST(BaseExcitation, RandomIsIndependentOfDuration) {
+  const std::vector<double> f = {20.0, 2000.0};
+  const std::vector<double> s = {0.04 * kG * kG, 0.04 * kG * kG};
+  const BaseExcitation preview = BaseExcitation::random(f, s, 0.5, 20000.0, 1);
+  const BaseExcitation longer = BaseExcitation::random(f, s, 5.0, 20000.0, 1);
+  const BaseExcitation other_seed = BaseExcitation::random(f, s, 5.0, 20000.0, 2);
+  size_t differing = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const double t = 1e-4 * i + 3.7e-6;  // on and off the grid, crossing no frame end
+    const BaseMotion a = preview.at(t);
+    const BaseMotion b = longer.at(t);
+    ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "t = " << t;  // bit-identical
+    if (other_seed.at(t).acceleration != a.acceleration) ++differing;
+  }
+  EXPECT_EQ(differing, 5000u);
+  // The 5 s run goes on past the preview's span with frames the preview never drew.
+  EXPECT_GT(std::abs(longer.at(3.3).displacement), 0.0);
+}
+
+// Issue 14 item 1: over a 20 s random run the base displacement stays within 5× its steady RMS
+// (no drift: d has no content below the table's lowest frequency), and its mean stays near 0.
+// Base motion only (no dynamics): the 0.04 g²/Hz, 20–2000 Hz input of the ESA campaign.
+TEST(BaseExcitation, RandomDisplacementStaysBoundedFor20Seconds) {
+  const double duration = 20.0, sample_rate = 5000.0;
+  const BaseExcitation e = BaseExcitation::random({20.0, 2000.0}, {0.04 * kG * kG, 0.04 * kG * kG},
+                                                  duration, sample_rate, 1)
+                               .with_fade_in(3.0 / 20.0);
+  double sum = 0.0, sum_squares = 0.0, peak = 0.0;
+  size_t n = 0;
+  for (size_t i = 0; i < static_cast<size_t>(duration * sample_rate); ++i) {
+    const double t = static_cast<double>(i) / sample_rate;
+    const double d = e.at(t).displacement;
+    peak = std::max(peak, std::abs(d));
+    if (t < e.fade_in()) continue;  // steady part
+    sum += d;
+    sum_squares += d * d;
+    ++n;
+  }
+  const double mean = sum / static_cast<double>(n);
+  const double rms = std::sqrt(sum_squares / static_cast<double>(n));
+  // Expected RMS: √∫S/(2πf)⁴ df = √(S/(3(2π)⁴)(20⁻³ − 2000⁻³)) = 135 µm for S = 0.04 g²/Hz.
+  const double S = 0.04 * kG * kG;
+  const double expected =
+      std::sqrt(S / (3.0 * std::pow(2.0 * kPi, 4)) * (std::pow(20.0, -3) - std::pow(2000.0, -3)));
+  EXPECT_NEAR(rms / expected, 1.0, 0.10) << "rms " << rms;
+  EXPECT_LE(peak, 5.0 * rms) << "peak " << peak << " rms " << rms;  // measured 3.84× (seed 1)
+  EXPECT_LE(std::abs(mean), 0.05 * rms) << "mean " << mean;
+  RecordProperty("peak_over_rms", std::to_string(peak / rms));
+  RecordProperty("rms_over_expected", std::to_string(rms / expected));
+}
+
+// One-sided periodogram-based Welch estimate at `fs` with Hann segments of `segment` samples.
+std::vector<double> welch_psd(const std::vector<double>& x, double fs, size_t segment);
+
+// Worst |deviation| [dB] of the realised PSD of `duration` s of the ESA 0.04 g²/Hz 20–2000 Hz
+// input (seed 1, default fade-in 3/20 Hz) from the request, over bands of ratio `band_ratio`
+// from 21 Hz (one Hann main lobe, 1 Hz, inside the table's lower edge) to 1990 Hz. Welch: Hann,
+// 2 s segments (Δf = 0.5 Hz), 50 % overlap; band power Σ S_k Δf against ∫S df over the bins.
+double worst_psd_deviation_db(double duration, double band_ratio) {
+  const double sample_rate = 8192.0;  // Nyquist 4096 Hz > 2000 Hz
+  const double S = 0.04 * kG * kG;
+  const BaseExcitation e = BaseExcitation::random({20.0, 2000.0}, {S, S}, duration, sample_rate, 1)
+                               .with_fade_in(3.0 / 20.0);
+  std::vector<double> a(static_cast<size_t>(duration * sample_rate));
+  for (size_t i = 0; i < a.size(); ++i)
+    a[i] = e.at(static_cast<double>(i) / sample_rate).acceleration;
+  const size_t segment = 16384;
+  const std::vector<double> psd = welch_psd(a, sample_rate, segment);
+  const double df = sample_rate / static_cast<double>(segment);
+  double worst = 0.0;
+  for (double low = 21.0; low < 1990.0; low *= band_ratio) {
+    const double high = std::min(low * band_ratio, 1990.0);
+    double power = 0.0;
+    double covered_low = 1e300, covered_high = 0.0;
+    for (size_t k = 0; k < psd.size(); ++k) {
+      const double f = static_cast<double>(k) * df;
+      if (f < low || f >= high) continue;
+      power += psd[k] * df;
+      covered_low = std::min(covered_low, f - 0.5 * df);
+      covered_high = std::max(covered_high, f + 0.5 * df);
+    }
+    const double decibels = 10.0 * std::log10(power / (S * (covered_high - covered_low)));
+    EXPECT_LE(std::abs(decibels), 0.5)
+        << duration << " s, " << low << "–" << high << " Hz: " << decibels << " dB";
+    worst = std::max(worst, std::abs(decibels));
+  }
+  return worst;
+}
+
+// Issue 14 item 1: the realised input PSD after the start window matches the requested one
+// within 0.5 dB over 20–2000 Hz (base motion only, no dynamics). Measured over seeds 1–12:
+// 1/3-octave bands over 100 s worst 0.16 dB; octave bands over a 20 s run worst 0.30 dB. (A
+// 20 s record cannot be held to 0.5 dB in 1/3-octave bands at 20 Hz by any random signal that
+// is not periodic within it: B·T = 4.4 Hz · 20 s = 88 gives a 1/√(BT) = 0.45 dB scatter.)
+TEST(BaseExcitation, RandomPsdAfterFadeInWithinHalfDecibel) {
+  RecordProperty("third_octave_100s_worst_db",
+                 std::to_string(worst_psd_deviation_db(100.0, std::cbrt(2.0))));
+  RecordProperty("octave_20s_worst_db", std::to_string(worst_psd_deviation_db(20.0, 2.0)));
+}
+
+// The start window (issue 14 item 1): every kind starts at d = v = a = 0, stays consistent
+// (v = d', a = v') through the window, and equals the steady motion from T_w on.
+TEST(BaseExcitation, FadeInStartsEveryKindAtRest) {
+  std::vector<double> time, acceleration;
+  for (int i = 0; i <= 2000; ++i) {
+    time.push_back(1e-4 * i);
+    acceleration.push_back(3.0 * std::sin(2.0 * kPi * 50.0 * 1e-4 * i));
+  }
+  const BaseExcitation kinds[] = {
+      BaseExcitation::sine(120.0, 2.0 * kG, 0.3),
+      BaseExcitation::sweep(20.0, 2000.0, 2.0, SweepDirection::up, 9.0 * kG),
+      BaseExcitation::random({20.0, 2000.0}, {0.04 * kG * kG, 0.04 * kG * kG}, 0.5, 20000.0, 1),
+      BaseExcitation::samples(time, acceleration, "rig.csv")};
+  const double lowest[] = {120.0, 20.0, 20.0, 50.0};
+  for (int k = 0; k < 4; ++k) {
+    const BaseExcitation& steady = kinds[k];
+    EXPECT_NEAR(steady.lowest_frequency(), lowest[k], 1e-3 * lowest[k]) << k;
+    const BaseExcitation e = steady.with_fade_in(steady.default_fade_in());
+    EXPECT_NEAR(e.fade_in(), 3.0 / lowest[k], 1e-3 * 3.0 / lowest[k]) << k;
+    const BaseMotion start = e.at(0.0);
+    EXPECT_EQ(start.displacement, 0.0) << k;
+    EXPECT_EQ(start.velocity, 0.0) << k;
+    EXPECT_EQ(start.acceleration, 0.0) << k;
+    // Consistent inside the window; scales from the steady motion's amplitudes.
+    const double omega = 2.0 * kPi * lowest[k];
+    double a_scale = 0.0;
+    for (int i = 0; i < 200; ++i)
+      a_scale = std::max(a_scale, std::abs(steady.at(1e-3 * i).acceleration));
+    for (int i = 1; i < 20; ++i) {
+      const double t = e.fade_in() * i / 20.0 + 1.1e-6;
+      expect_consistent(e, t, 1e-7, a_scale / omega, a_scale, 1e-5);
+      // |d_w| ≤ |d| inside the window (w ∈ [0, 1]).
+      EXPECT_LE(std::abs(e.at(t).displacement), std::abs(steady.at(t).displacement) + 1e-18);
+    }
+    for (double t : {e.fade_in(), e.fade_in() + 0.0123}) {
+      const BaseMotion a = e.at(t), b = steady.at(t);
+      EXPECT_EQ(a.displacement, b.displacement) << k;
+      EXPECT_EQ(a.acceleration, b.acceleration) << k;
+    }
+  }
+  EXPECT_THROW(kinds[0].with_fade_in(-1.0), std::invalid_argument);
+  EXPECT_EQ(BaseExcitation::none().with_fade_in(1.0).fade_in(), 0.0);
 }
 
 TEST(BaseExcitation, RandomRejectsBadInput) {

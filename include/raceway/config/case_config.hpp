@@ -59,6 +59,7 @@ struct ExcitationInput {
   long long seed = 1;                 ///< random
   std::string path;                   ///< file: the record, as an absolute path
   std::string column;                 ///< file: "" = the only column besides time
+  double fade_in = 0.0;               ///< start window [s] as applied (default 3/f_min)
 };
 
 struct Case {

@@ -12,6 +12,8 @@
 //           sweep = "up" | "down" (default: from the order of start and stop; must agree)
 //   random: psd_frequency = [...] (Hz), psd = [...] ((m/s^2)^2/Hz or "g^2/Hz"), seed (default 1),
 //           rms (optional: scale the table to this RMS acceleration)
+//   every type: fade_in (time ≥ 0, ≤ the run's duration; default 3/f_min): the C² start window
+//           on the base displacement (model/base_excitation.hpp), "0 s" = steady motion from t = 0
 //   file:   path (CSV, relative to the case file's directory), column (optional). Header
 //           "time [s],acceleration [g]": units in brackets, SI when absent. The record is played
 //           from t = 0 (its first sample time is subtracted) and must last ≥ the run duration.

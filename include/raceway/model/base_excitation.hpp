@@ -18,17 +18,22 @@
 //           lasts 60·log2(f_stop/f_start)/R s; outside [0, sweep_duration()] the base is at rest
 //           at its reference position (a = v = d = 0), i.e. the excitation ends when the sweep
 //           ends.
-// - random: random-phase multisine synthesis. Over a period T_p ≥ duration (and ≥ 100 lines in
-//           the band) with lines f_j = j/T_p, a(t) = Σ_j √(2 S(f_j) Δf) cos(2πf_j t + θ_j),
-//           θ_j uniform (seeded mt19937_64), S log–log interpolated from the table, zero
-//           outside it. The same
-//           spectrum divided by iω and by −ω² gives v and d (exact integrals, zero mean, periodic:
-//           no drift). Three inverse real FFTs (FFTW) put d, v, a on a grid of step h with at least
-//           8 samples per period of the highest PSD frequency and a divisor of the output sample
-//           interval (so recorded samples are grid values); between grid points a quintic Hermite
-//           interpolant of d through (d, v, a) at both ends is evaluated and differentiated, so
-//           v' = a and d' = v hold exactly and the amplitude error at 8 samples per period is
-//           ~2e-4. The motion repeats with period T_p (also for t < 0).
+// - random: time-domain randomisation (Smallwood & Paez 1993; what digital shaker controllers
+//           do): overlap-add of random-phase multisine frames. Frame k is periodic with period
+//           T_f ≥ max(64/f_low, 1000/bandwidth) (independent of the run's duration), lines
+//           f_j = j/T_f, a_k(t) = Σ_j √(2 S(f_j) Δf) cos(2πf_j t + θ_jk), θ_jk uniform from
+//           mt19937_64 seeded by (seed, k); S log–log interpolated from the table, zero outside
+//           it. Frames start every H = T_f/2 and are weighted by w_k = sin(π/2·S(x)) rising over
+//           their first hop and cos(π/2·S(x)) falling over the second (S the quintic smoothstep):
+//           Σw² = 1 at every t, so the variance and PSD are those of one frame, and w is C².
+//           The displacement is primary, d = Σ w_k d_k (d_k = the frame's spectrum / −ω²: no line
+//           below f_low, an ideal high-pass on the displacement, so no drift for any duration);
+//           v = Σ(w_k v_k + w_k' d_k) and a = Σ(w_k a_k + 2w_k' v_k + w_k'' d_k) are its exact
+//           derivatives. Same seed → the same motion over the common span for any duration.
+//           Values on a grid of step h (≥ 8 samples per period of the highest PSD frequency, a
+//           divisor of the output interval); between grid points a quintic Hermite interpolant
+//           of d through (d, v, a) at both ends is evaluated and differentiated, so v' = a and
+//           d' = v hold exactly (amplitude error ~2e-4 at 8 samples per period).
 // - samples: a measured record a_i at t_i (any spacing). a(t) is the C¹ cubic Hermite through
 //           the samples with three-point (parabola) slopes; its mean over the record is removed
 //           (sensor offset; a table cannot accelerate on average), v is its exact integral with
@@ -36,6 +41,16 @@
 //           mean. Removing the mean of a makes v(t_end) = v(t_0); zero-mean v makes
 //           d(t_end) = d(t_0): no velocity or displacement drift. Outside [t_0, t_end] the base
 //           is at rest (a = v = d = 0).
+//
+// Start window (issue 14 item 1; docs/excitation.md "fade_in"). Every kind can be started from
+// rest by a C² window on its displacement over T_w (default 3/f_min, f_min = lowest_frequency()):
+//   d_w = w d,  v_w = w v + w' d,  a_w = w a + 2 w' v + w'' d,  w(t) = S(t/T_w) for t < T_w,
+// S(x) = x³(10 − 15x + 6x²) the quintic smoothstep (S = S' = S'' = 0 at 0; S = 1, S' = S'' = 0
+// at 1). So d(0) = v(0) = a(0) = 0 and the motion joins the steady one at T_w with d, v, a
+// continuous; the consistency v_w' = a_w, d_w' = v_w is exact (product rule). Windowing d rather
+// than a keeps the table's mean position: a windowed acceleration would integrate to a velocity
+// and displacement offset. The window's spectrum is ~1/T_w wide (≤ f_min/3), so it does not
+// colour the band, and it holds ≤ T_w/duration of the record.
 //
 // at() is const, allocation-free and thread-safe; copies share the (immutable) sample grids.
 #pragma once
@@ -120,7 +135,23 @@ class BaseExcitation {
   static std::size_t random_sample_count(double psd_low_hz, double psd_high_hz, double duration,
                                          double sample_rate);
 
+  /// Motion at time t [s]: the steady motion of the kind, times the start window when
+  /// t < fade_in() (a = v = d = 0 at t = 0).
   BaseMotion at(double t) const;
+
+  /// Default start-window length in periods of lowest_frequency() (issue 14: ≥ 3/f_min).
+  static constexpr double default_fade_in_periods = 3.0;
+  /// A copy whose motion starts at rest: the C² start window of the file comment over
+  /// `seconds` (≥ 0; 0 = the steady motion from t = 0). Throws std::invalid_argument otherwise.
+  BaseExcitation with_fade_in(double seconds) const;
+  /// Start-window length T_w [s] (0 = none).
+  double fade_in() const { return fade_in_; }
+  /// f_min [Hz], the lowest input frequency: sine f; sweep min(start, stop); random the lowest
+  /// frequency where the PSD table is non-zero; samples the frequency that carries the
+  /// displacement, rms(v)/(2π rms(d)) of the record; none 0.
+  double lowest_frequency() const;
+  /// default_fade_in_periods / lowest_frequency() [s] (0 for none).
+  double default_fade_in() const;
 
   ExcitationKind kind() const { return kind_; }
   /// RMS acceleration [m/s^2]: sine/sweep A/√2; random √∫PSD df of the input table; samples the
@@ -136,7 +167,8 @@ class BaseExcitation {
 
   /// Random only (nullptr otherwise): the input PSD table.
   const AccelerationPsd* psd() const;
-  /// Random only: the period T_p [s] after which the motion repeats, and the grid step h [s].
+  /// Random only: the frame period T_f [s] (one random-phase multisine; frames overlap by half),
+  /// and the grid step h [s].
   double random_period() const;
   double random_grid_step() const;
 
@@ -145,6 +177,9 @@ class BaseExcitation {
   struct SampledRecord;
 
   BaseExcitation() = default;
+  BaseMotion steady_at(double t) const;
+  BaseMotion faded_at(double t) const;
+  std::string steady_description() const;
   BaseMotion random_at(double t) const;
   BaseMotion samples_at(double t) const;
 
@@ -155,6 +190,7 @@ class BaseExcitation {
   double beta_ = 0.0;       ///< β = ω'/ω [1/s] (sweep; < 0 for a down sweep)
   double duration_ = 0.0;   ///< sweep duration [s]
   double octaves_per_minute_ = 0.0;
+  double fade_in_ = 0.0;  ///< start-window length T_w [s], 0 = none
   std::shared_ptr<const RandomGrid> random_;
   std::shared_ptr<const SampledRecord> record_;
 };

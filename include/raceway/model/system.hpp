@@ -62,9 +62,15 @@ struct Body {
   double diametral_inertia = 0.0;  ///< I_d about x and y through the centre of mass [kg m²]
   double polar_inertia = 0.0;      ///< I_p about the spin axis z [kg m²]
   std::array<int, kDofCount> state_index{-1, -1, -1, -1, -1};  ///< index in q, −1 = DOF not free
-  double translational_damping = 0.0;  ///< external viscous damping to ground [N s/m]
-  double rotational_damping = 0.0;     ///< external viscous damping to ground [N m s/rad]
-  int speed_profile = -1;              ///< index into System::speed_profiles, −1 = not spinning
+  /// External viscous damping [N s/m]: force −c (q̇ − q̇_ref) on each free translation, q̇_ref
+  /// the velocity of the damping_reference body's centre (0 for ground).
+  double translational_damping = 0.0;
+  double rotational_damping = 0.0;  ///< same for θx, θy [N m s/rad]
+  /// Body the external damping acts against (index into System::bodies): 0 = ground (the
+  /// inertial frame, the thesis' c = 300 N s/m), or e.g. the base body on a shaker, so that the
+  /// damper carries the motion relative to the housing as a structural damper does.
+  int damping_reference = 0;
+  int speed_profile = -1;  ///< index into System::speed_profiles, −1 = not spinning
 };
 
 enum class ContactDamping {
@@ -252,6 +258,15 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
 /// The relaxed (steady) first-order states z (m) at displacement q, base at rest: the values
 /// that statics uses and a run starting from equilibrium starts from.
 std::vector<double> relaxed_first_order_states(const System& system, const double* q);
+
+/// The initial state relative to the base (issue 14): when the structure rides on the base (no
+/// connector ties a rigid body to ground), add the base displacement d(t0) and velocity v(t0)
+/// along the excitation axis to every rigid body's free translation on that axis of y
+/// (2n + m; normally the equilibrium of a resting base): the whole structure then starts in its
+/// equilibrium relative to the moving table, and no connector is loaded by the start. Connector
+/// states (relative by construction) are unchanged. A no-op without excitation, and with the
+/// default start window (d(0) = v(0) = 0). Returns true when it moved the state.
+bool start_with_base(const System& system, double t0, std::vector<double>& y);
 
 /// ẏ = f(t, y) with y = [q, q̇, z] (2n + m). Adds gyroscopic terms when enabled. Returns false if a
 /// non-finite value appears (the integrator then reports a recoverable/unrecoverable error).
