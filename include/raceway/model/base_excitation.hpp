@@ -8,7 +8,7 @@
 // near resonance, random 0.1–9 g RMS). The methods, with their formulas:
 //
 // - sine:   a = A sin(2πft + φ), v = −A/ω cos(2πft + φ), d = −A/ω² sin(2πft + φ): the zero-mean
-//           (steady-state) integrals, so at t = 0 the base already moves as in a running test.
+//           (steady-state) integrals; the start window below brings them in from rest.
 // - sweep:  logarithmic, f(t) = f₀ 2^{±R t/60} (R octave/min), phase φ = (ω₀/β)(e^{βt} − 1),
 //           β = ±R ln2/60. a = A sin φ exactly; v, d are the asymptotic (slowly varying) integrals
 //           with the first two corrections in ε = β/ω (derived from w' + iωw = 1):
