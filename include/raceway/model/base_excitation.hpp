@@ -19,13 +19,15 @@
 //           at its reference position (a = v = d = 0), i.e. the excitation ends when the sweep
 //           ends.
 // - random: time-domain randomisation (Smallwood & Paez 1993; what digital shaker controllers
-//           do): overlap-add of random-phase multisine frames. Frame k is periodic with period
-//           T_f ≥ max(64/f_low, 1000/bandwidth) (independent of the run's duration), lines
-//           f_j = j/T_f, a_k(t) = Σ_j √(2 S(f_j) Δf) cos(2πf_j t + θ_jk), θ_jk uniform from
-//           mt19937_64 seeded by (seed, k); S log–log interpolated from the table, zero outside
-//           it. Frames start every H = T_f/2 and are weighted by w_k = sin(π/2·S(x)) rising over
-//           their first hop and cos(π/2·S(x)) falling over the second (S the quintic smoothstep):
-//           Σw² = 1 at every t, so the variance and PSD are those of one frame, and w is C².
+//           do): independent random-phase multisine frames, crossfaded. Frame k is periodic with
+//           period T_f = max(8 T_c, 1000/bandwidth), crossfade T_c = 24/f_low (both independent
+//           of the run's duration; 9.6 s and 1.2 s for 20–2000 Hz), lines f_j = j/T_f,
+//           a_k(t) = Σ_j √(2 S(f_j) Δf) cos(2πf_j t + θ_jk), θ_jk uniform from mt19937_64 seeded
+//           by (seed, k); S log–log interpolated from the table, zero outside it. Frame k plays
+//           for one period with weight w_k = sin(π/2·S(x)) over its first T_c (where frame k − 1
+//           falls as cos(π/2·S(x))), 1 in between, S the quintic smoothstep: Σw² = 1 at every t,
+//           so the variance and PSD are those of one frame, 7/8 of the time one frame plays alone
+//           (deterministic line amplitudes), and w is C².
 //           The displacement is primary, d = Σ w_k d_k (d_k = the frame's spectrum / −ω²: no line
 //           below f_low, an ideal high-pass on the displacement, so no drift for any duration);
 //           v = Σ(w_k v_k + w_k' d_k) and a = Σ(w_k a_k + 2w_k' v_k + w_k'' d_k) are its exact
