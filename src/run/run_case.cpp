@@ -393,6 +393,8 @@ CaseRun::CaseRun(const config::Case& c, const std::vector<std::string>* only_cha
     initial_[static_cast<size_t>(i)] += c.initial_offset[static_cast<size_t>(i)];
     initial_[static_cast<size_t>(n + i)] = c.initial_velocity[static_cast<size_t>(i)];
   }
+  // Equilibrium relative to the base at t = 0 (a no-op with the default start window).
+  model::start_with_base(c.system, 0.0, initial_);
 }
 
 solver::Outcome CaseRun::integrate(const RowSink& sink) {
