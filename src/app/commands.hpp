@@ -15,6 +15,7 @@ void add_static_command(CLI::App& app);     // cmd_static.cpp
 void add_curve_command(CLI::App& app);      // cmd_curve.cpp
 void add_run_command(CLI::App& app);        // cmd_run.cpp
 void add_analyze_command(CLI::App& app);    // cmd_analyze.cpp
+void add_diagnose_command(CLI::App& app);   // cmd_diagnose.cpp
 void add_modes_command(CLI::App& app);      // cmd_modes.cpp
 void add_report_command(CLI::App& app);     // cmd_report.cpp
 void add_sweep_command(CLI::App& app);      // cmd_sweep.cpp

@@ -1,0 +1,294 @@
+// Fault diagnosis from the harmonic-series evidence of every family; method in
+// include/raceway/analysis/diagnosis.hpp.
+#include "raceway/analysis/diagnosis.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "raceway/signal/conditioning.hpp"
+
+namespace raceway::analysis {
+namespace diagnosis_detail {
+
+using signal::LineFamily;
+
+// The squared envelope spectrum of `x` in `band` (Hann, mean removed; Randall & Antoni 2011
+// §3.3: the squared envelope keeps the modulation lines linear in the fault's impulse power).
+signal::Spectrum squared_envelope_spectrum(std::span<const double> x, double fs,
+                                           const signal::FrequencyBand& band) {
+  std::vector<double> env = signal::envelope(x, fs, band);
+  for (double& v : env) v *= v;
+  return signal::amplitude_spectrum(env, fs, signal::Window::hann, true);
+}
+
+struct BandResult {
+  BandChoice choice;
+  signal::Spectrum ses;
+  std::vector<FamilyEvidence> families;
+  FamilyEvidence shaft;
+  double shaft_hz = 0.0;
+};
+
+// Every family's evidence in one band.
+BandResult evaluate_band(std::span<const double> x, double fs, double duration,
+                         const BearingAtSpeed& bearing, const kinematics::DefectFrequencies& f,
+                         const BandChoice& choice, const DiagnosisOptions& o) {
+  BandResult out;
+  out.choice = choice;
+  out.ses = squared_envelope_spectrum(x, fs, choice.band);
+  std::vector<double> power(out.ses.value.size());
+  for (std::size_t k = 0; k < power.size(); ++k) power[k] = out.ses.value[k] * out.ses.value[k];
+  const std::vector<double> floor = signal::running_median(power, o.floor_half_width);
+  const double top = std::min(choice.band.width(), 0.5 * fs);
+
+  const auto evidence = [&](LineFamily family, const char* label, double nominal,
+                            signal::SeriesSearch search) {
+    FamilyEvidence e;
+    e.family = family;
+    e.label = label;
+    e.nominal = nominal;
+    e.resolved = nominal * duration >= o.minimum_periods;
+    if (!e.resolved) return e;
+    search.nominal = nominal;
+    search.tolerance = o.speed_tolerance;
+    search.max_harmonics = o.max_harmonics;
+    search.max_frequency = top;
+    e.evidence = signal::harmonic_series_evidence(out.ses, floor, search);
+    return e;
+  };
+  // Shaft first: its found rate is the comb the bearing families skip and the inner sidebands.
+  out.shaft = evidence(LineFamily::shaft, "f_shaft", bearing.shaft_hz, {});
+  const bool shaft_seen = out.shaft.resolved && out.shaft.evidence.score_db >= o.threshold_db;
+  out.shaft_hz = shaft_seen ? out.shaft.evidence.fundamental : bearing.shaft_hz;
+  signal::SeriesSearch skip_shaft;
+  skip_shaft.excluded_spacing = out.shaft_hz;
+  FamilyEvidence cage = evidence(LineFamily::cage, "FTF", f.ftf, skip_shaft);
+  const double ftf =
+      cage.resolved && cage.evidence.score_db >= o.threshold_db ? cage.evidence.fundamental : f.ftf;
+  signal::SeriesSearch inner = skip_shaft;
+  inner.sideband_spacing = out.shaft_hz;
+  signal::SeriesSearch element = skip_shaft;
+  element.sideband_spacing = ftf;
+  out.families.push_back(evidence(LineFamily::outer, "BPFO", f.bpfo, skip_shaft));
+  out.families.push_back(evidence(LineFamily::inner, "BPFI", f.bpfi, inner));
+  out.families.push_back(evidence(LineFamily::element, "2xBSF", f.element_defect, element));
+  out.families.push_back(std::move(cage));
+  std::stable_sort(out.families.begin(), out.families.end(),
+                   [](const FamilyEvidence& a, const FamilyEvidence& b) {
+                     const double sa = a.resolved ? a.evidence.score_db : -1.0;
+                     const double sb = b.resolved ? b.evidence.score_db : -1.0;
+                     return sa > sb;
+                   });
+  // The band's figure of merit: its best race or element series, or its cage series when none
+  // of those passes (the verdict's own rule, below).
+  const auto passes = [&](const FamilyEvidence* e) {
+    return e != nullptr && e->evidence.score_db >= o.threshold_db;
+  };
+  const FamilyEvidence* race = nullptr;  // best resolved race or element series
+  const FamilyEvidence* ftf_series = nullptr;
+  const FamilyEvidence* any = nullptr;
+  for (const auto& e : out.families) {  // sorted by score
+    if (!e.resolved) continue;
+    if (any == nullptr) any = &e;
+    if (e.family == LineFamily::cage) {
+      ftf_series = &e;
+    } else if (race == nullptr) {
+      race = &e;
+    }
+  }
+  const FamilyEvidence* best = passes(race) ? race : passes(ftf_series) ? ftf_series : any;
+  out.choice.best_family = best != nullptr ? best->family : LineFamily::none;
+  out.choice.best_score_db = best != nullptr ? best->evidence.score_db : 0.0;
+  return out;
+}
+
+const FamilyEvidence* find_family(const std::vector<FamilyEvidence>& families, LineFamily f) {
+  for (const auto& e : families) {
+    if (e.family == f) return &e;
+  }
+  return nullptr;
+}
+
+nlohmann::json family_json(const FamilyEvidence& e) {
+  nlohmann::json j = {{"family", std::string(signal::family_name(e.family))},
+                      {"label", e.label},
+                      {"nominal", e.nominal},
+                      {"resolved", e.resolved}};
+  if (!e.resolved) {
+    j["score_db"] = nullptr;
+    j["lines"] = nlohmann::json::array();
+    return j;
+  }
+  j["fundamental"] = e.evidence.fundamental;
+  j["score_db"] = e.evidence.score_db;
+  j["sideband_db"] = e.evidence.sideband_db;
+  j["harmonics"] = e.evidence.harmonics;
+  j["lines"] = nlohmann::json::array();
+  for (const auto& l : e.evidence.lines) {
+    j["lines"].push_back({{"harmonic", l.harmonic},
+                          {"sideband", l.sideband},
+                          {"frequency", l.frequency},
+                          {"amplitude", l.amplitude},
+                          {"snr_db", l.snr_db},
+                          {"excluded", l.excluded}});
+  }
+  return j;
+}
+
+nlohmann::json band_json(const BandChoice& b) {
+  nlohmann::json j = {{"low", b.band.low},
+                      {"high", b.band.high},
+                      {"source", b.source},
+                      {"best_family", verdict_name(b.best_family)},
+                      {"best_score_db", b.best_score_db}};
+  if (b.source == "kurtogram") j["spectral_kurtosis"] = b.spectral_kurtosis;
+  return j;
+}
+
+}  // namespace diagnosis_detail
+
+using diagnosis_detail::band_json;
+using diagnosis_detail::BandResult;
+using diagnosis_detail::evaluate_band;
+using diagnosis_detail::family_json;
+using diagnosis_detail::find_family;
+using diagnosis_detail::LineFamily;
+
+std::string verdict_name(signal::LineFamily verdict) {
+  return verdict == LineFamily::none ? "none" : std::string(signal::family_name(verdict));
+}
+
+Diagnosis diagnose(std::span<const double> samples, double sample_rate,
+                   const BearingAtSpeed& bearing, const DiagnosisOptions& o) {
+  if (!(sample_rate > 0.0) || !std::isfinite(sample_rate)) {
+    throw std::invalid_argument("diagnose: sample rate must be > 0");
+  }
+  if (!(bearing.shaft_hz > 0.0) || !std::isfinite(bearing.shaft_hz)) {
+    throw std::invalid_argument("diagnose: shaft speed must be > 0");
+  }
+  if (samples.size() < 512) {
+    throw std::invalid_argument(
+        fmt::format("diagnose: need at least 512 samples, got {}", samples.size()));
+  }
+  Diagnosis d;
+  d.threshold_db = o.threshold_db;
+  d.frequencies = kinematics::defect_frequencies(bearing.bearing, bearing.shaft_hz);
+  const auto& f = d.frequencies;
+  const double duration = static_cast<double>(samples.size()) / sample_rate;
+
+  // 1. Conditioning.
+  std::vector<double> x(samples.begin(), samples.end());
+  if (o.remove_synchronous) {
+    x = signal::remove_synchronous(x, sample_rate, bearing.shaft_hz);
+    d.synchronous_removed = true;
+  }
+  if (o.prewhiten) {
+    x = signal::cepstrum_prewhiten(x);
+    d.prewhitened = true;
+  }
+
+  // 2. Candidate bands.
+  std::vector<BandChoice> candidates;
+  const double nyquist = 0.5 * sample_rate;
+  if (o.band) {
+    candidates.push_back({*o.band, "user"});
+  } else {
+    candidates.push_back({{0.0, nyquist}, "full band"});
+    if (o.kurtogram) {
+      const double highest = std::max({f.bpfo, f.bpfi, f.element_defect, f.ftf, bearing.shaft_hz}) *
+                             (1.0 + o.speed_tolerance);
+      try {
+        const auto kurtogram =
+            signal::fast_kurtogram(x, sample_rate, {.minimum_bandwidth = 3.0 * highest});
+        // The one-band row is the full band, already a candidate.
+        if (kurtogram.best_band.width() < nyquist * (1.0 - 1e-9)) {
+          BandChoice k{kurtogram.best_band, "kurtogram"};
+          k.spectral_kurtosis = kurtogram.best_kurtosis;
+          candidates.push_back(k);
+        }
+      } catch (const std::invalid_argument&) {
+        // No band is wide enough for the modulation (a short or slow record): full band only.
+      }
+    }
+  }
+
+  // 3. Evidence in every band; 4. the band whose best bearing family scores highest.
+  std::optional<BandResult> chosen;
+  for (const auto& c : candidates) {
+    BandResult r = evaluate_band(x, sample_rate, duration, bearing, f, c, o);
+    d.candidates.push_back(r.choice);
+    // Ranked as the verdict is: a passing race/element series, then a passing cage series,
+    // then the score.
+    const auto tier = [&](const BandChoice& c) {
+      if (c.best_score_db < o.threshold_db) return 0;
+      return c.best_family == LineFamily::cage ? 1 : 2;
+    };
+    if (!chosen || tier(r.choice) > tier(chosen->choice) ||
+        (tier(r.choice) == tier(chosen->choice) &&
+         r.choice.best_score_db > chosen->choice.best_score_db)) {
+      chosen = std::move(r);
+    }
+  }
+  d.band = chosen->choice;
+  d.families = std::move(chosen->families);
+  d.shaft = std::move(chosen->shaft);
+  d.shaft_hz = chosen->shaft_hz;
+  d.squared_envelope = std::move(chosen->ses);
+
+  // Verdict: the best race or element series that passes; a cage series only when none does
+  // (FTF is also the modulation of element defects and of a race defect's load-zone passage).
+  const std::string band_text =
+      fmt::format("{} {:.0f}-{:.0f} Hz", d.band.source, d.band.band.low, d.band.band.high);
+  const auto passes = [&](const FamilyEvidence& e) {
+    return e.resolved && e.evidence.score_db >= o.threshold_db;
+  };
+  const FamilyEvidence* winner = nullptr;
+  for (const auto& e : d.families) {  // sorted by score
+    if (e.family != LineFamily::cage && passes(e)) {
+      winner = &e;
+      break;
+    }
+  }
+  const FamilyEvidence* cage = find_family(d.families, LineFamily::cage);
+  if (winner == nullptr && cage != nullptr && passes(*cage)) winner = cage;
+  if (winner == nullptr) {
+    const FamilyEvidence& best = d.families.front();
+    d.verdict = LineFamily::none;
+    d.reason =
+        fmt::format("no family's series reaches {:.1f} dB (best {} {:.1f} dB, {})", o.threshold_db,
+                    best.label, best.resolved ? best.evidence.score_db : 0.0, band_text);
+  } else {
+    d.verdict = winner->family;
+    d.reason =
+        fmt::format("{} series {:.1f} dB above the floor ({} harmonics scored, {})", winner->label,
+                    winner->evidence.score_db, winner->evidence.scored, band_text);
+    if (winner != &d.families.front()) {
+      d.reason += fmt::format("; the stronger {} series {:.1f} dB is read as its modulation",
+                              d.families.front().label, d.families.front().evidence.score_db);
+    }
+  }
+  return d;
+}
+
+nlohmann::json diagnosis_json(const Diagnosis& d) {
+  nlohmann::json j;
+  j["verdict"] = verdict_name(d.verdict);
+  j["reason"] = d.reason;
+  j["threshold_db"] = d.threshold_db;
+  j["families"] = nlohmann::json::array();
+  for (const auto& e : d.families) j["families"].push_back(family_json(e));
+  j["shaft"] = family_json(d.shaft);
+  j["band"] = band_json(d.band);
+  j["candidates"] = nlohmann::json::array();
+  for (const auto& c : d.candidates) j["candidates"].push_back(band_json(c));
+  j["shaft_hz"] = d.shaft_hz;
+  j["conditioning"] = {{"cepstrum_prewhitening", d.prewhitened},
+                       {"synchronous_removal", d.synchronous_removed}};
+  return j;
+}
+
+}  // namespace raceway::analysis

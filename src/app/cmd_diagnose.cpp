@@ -1,0 +1,202 @@
+// `raceway diagnose FILE --signal NAME [--sample-rate R] --bearing B --speed S [--json]`: which
+// bearing fault a record shows, from the harmonic-series evidence of every fault family in the
+// squared envelope spectrum (docs/diagnosis.md). The method is analysis/diagnosis.hpp; this file
+// reads the options, calls it and prints.
+#include <fmt/core.h>
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "raceway/analysis/diagnosis.hpp"
+#include "raceway/analysis/fault_families.hpp"
+#include "raceway/analysis/signal_analysis.hpp"
+#include "raceway/analysis/stored_frequencies.hpp"
+#include "raceway/config/catalogue.hpp"
+#include "raceway/core/error.hpp"
+#include "raceway/io/signal_input.hpp"
+
+namespace raceway::app {
+namespace diagnose_detail {
+
+struct Options {
+  std::string file;
+  std::string signal_name;
+  std::string sample_rate;
+  std::string bearing;
+  std::string speed;
+  double speed_tolerance = 0.02;
+  std::vector<std::string> band;
+  bool no_prewhiten = false;
+  bool no_kurtogram = false;
+  bool remove_synchronous = false;
+  int harmonics = 10;
+  double threshold = analysis::kDiagnosisThresholdDb;
+  std::size_t lines = 5;
+  bool json = false;
+};
+
+// Bearing and speed: --bearing with --speed (else the file's *RPM scalar); a Raceway results
+// file without --bearing diagnoses the run's own bearing at its recorded speed.
+analysis::BearingAtSpeed diagnosed_bearing(const Options& o, const io::SampledSignal& input) {
+  if (o.bearing.empty()) {
+    if (const auto own = analysis::bearing_of_results_file(input); own && o.speed.empty()) {
+      return *own;
+    }
+    throw InputError(command_line, "--bearing", "", "no bearing given",
+                     "--bearing with a catalogue name (raceway catalogue) or a bearing TOML "
+                     "file; a Raceway results file of a run with a spinning bearing needs none");
+  }
+  analysis::BearingAtSpeed b{config::resolve_bearing(o.bearing), 0.0};
+  if (!o.speed.empty()) {
+    b.shaft_hz = parse_option_quantity(o.speed, units::Dimension::angular_speed, "--speed") /
+                 (2.0 * units::pi);
+  } else if (const auto from_file = analysis::shaft_speed_from_file(input)) {
+    b.shaft_hz = *from_file;
+  } else {
+    throw InputError(command_line, "--speed", "", "no shaft speed given and none in the file",
+                     "--speed with a unit, e.g. \"1797 rpm\", or a file with one *RPM variable");
+  }
+  if (!(b.shaft_hz > 0.0) || !std::isfinite(b.shaft_hz)) {
+    throw InputError(command_line, "--speed", "\"" + o.speed + "\"", "not a positive speed",
+                     "a finite shaft speed > 0, e.g. \"1797 rpm\"");
+  }
+  return b;
+}
+
+void print_text(const Options& o, const io::SampledSignal& input, const analysis::BearingAtSpeed& b,
+                const analysis::Diagnosis& d) {
+  fmt::print("{} / {}: {} samples at {:.6g} Hz ({:.3g} s)\n", o.file, o.signal_name,
+             input.values.size(), input.sample_rate,
+             static_cast<double>(input.values.size()) / input.sample_rate);
+  fmt::print("{} at {:.4f} Hz nominal, {:.4f} Hz after the search (+-{:.3g} %)\n", b.bearing.name,
+             b.shaft_hz, d.shaft_hz, 100.0 * o.speed_tolerance);
+  fmt::print("conditioning: {}{}\n", d.synchronous_removed ? "synchronous average removed, " : "",
+             d.prewhitened ? "cepstrum pre-whitening" : "none");
+  fmt::print("band {:.1f} - {:.1f} Hz ({}{})\n", d.band.band.low, d.band.band.high, d.band.source,
+             d.band.source == "kurtogram"
+                 ? fmt::format(", spectral kurtosis {:.3g}", d.band.spectral_kurtosis)
+                 : "");
+  fmt::print("verdict: {}  ({})\n\n", analysis::verdict_name(d.verdict), d.reason);
+  fmt::print("{:<8} {:<8} {:>12} {:>12} {:>9} {:>9}\n", "family", "line", "nominal [Hz]",
+             "found [Hz]", "score dB", "sideb. dB");
+  auto rows = d.families;
+  rows.push_back(d.shaft);
+  for (const auto& e : rows) {
+    if (!e.resolved) {
+      fmt::print("{:<8} {:<8} {:>12.4f} {:>12} {:>9}\n", signal::family_name(e.family), e.label,
+                 e.nominal, "-", "unresolved");
+      continue;
+    }
+    fmt::print("{:<8} {:<8} {:>12.4f} {:>12.4f} {:>9.1f} {:>9.1f}\n", signal::family_name(e.family),
+               e.label, e.nominal, e.evidence.fundamental, e.evidence.score_db,
+               e.evidence.sideband_db);
+  }
+  const auto& best = d.families.front();
+  if (!best.resolved) return;
+  fmt::print("\nsupporting lines of {} (harmonic, sideband, frequency [Hz], SNR [dB]):\n",
+             best.label);
+  std::size_t shown = 0;
+  for (const auto& l : best.evidence.lines) {
+    if (l.sideband != 0 || shown >= o.lines) continue;
+    fmt::print("  {:>2}x {:>12.3f} {:>7.1f}{}\n", l.harmonic, l.frequency, l.snr_db,
+               l.excluded ? "  (on a shaft harmonic, not scored)" : "");
+    ++shown;
+  }
+}
+
+void run(const Options& o) {
+  std::optional<double> rate;
+  if (!o.sample_rate.empty()) {
+    rate = parse_option_quantity(o.sample_rate, units::Dimension::frequency, "--sample-rate");
+    if (!(*rate > 0.0) || !std::isfinite(*rate)) {
+      throw InputError(command_line, "--sample-rate", "\"" + o.sample_rate + "\"", "not positive",
+                       "a sample rate > 0, e.g. \"12 kHz\"");
+    }
+  }
+  const io::SampledSignal input = io::read_signal(o.file, o.signal_name, rate);
+  const analysis::BearingAtSpeed bearing = diagnosed_bearing(o, input);
+  analysis::DiagnosisOptions options;
+  options.prewhiten = !o.no_prewhiten;
+  options.kurtogram = !o.no_kurtogram;
+  options.remove_synchronous = o.remove_synchronous;
+  options.speed_tolerance = o.speed_tolerance;
+  options.max_harmonics = o.harmonics;
+  options.threshold_db = o.threshold;
+  const double fs = input.sample_rate;
+  if (!o.band.empty()) {
+    const double lo = parse_option_quantity(o.band[0], units::Dimension::frequency, "--band");
+    const double hi = parse_option_quantity(o.band[1], units::Dimension::frequency, "--band");
+    if (!(lo >= 0.0 && hi > lo && hi <= 0.5 * fs)) {
+      throw InputError(command_line, "--band", "\"" + o.band[0] + " " + o.band[1] + "\"",
+                       "not a band below Nyquist",
+                       fmt::format("0 <= LO < HI <= {:.6g} Hz (half the sample rate)", 0.5 * fs));
+    }
+    options.band = signal::FrequencyBand{lo, hi};
+  }
+  analysis::Diagnosis d;
+  try {
+    d = analysis::diagnose(input.values, fs, bearing, options);
+  } catch (const std::invalid_argument& error) {
+    throw InputError({o.file, 0}, "--signal", o.signal_name, error.what(),
+                     "a record of >= 512 samples and >= 4 shaft revolutions");
+  }
+  if (o.json) {
+    nlohmann::json j = analysis::diagnosis_json(d);
+    j["file"] = o.file;
+    j["signal"] = o.signal_name;
+    j["sample_rate"] = fs;
+    j["samples"] = input.values.size();
+    j["bearing"] = bearing.bearing.name;
+    j["nominal_shaft_hz"] = bearing.shaft_hz;
+    j["speed_tolerance"] = o.speed_tolerance;
+    j["fault_frequencies"] = analysis::fault_frequencies_json(d.frequencies, bearing.shaft_hz);
+    print_json(j);
+    return;
+  }
+  print_text(o, input, bearing, d);
+}
+
+}  // namespace diagnose_detail
+
+void add_diagnose_command(CLI::App& app) {
+  static diagnose_detail::Options o;
+  auto* cmd = app.add_subcommand(
+      "diagnose",
+      "Which bearing fault a record shows: harmonic-series evidence of every fault family in "
+      "the squared envelope spectrum (pre-whitened), verdict outer/inner/element/cage/none");
+  cmd->add_option("FILE", o.file, "Raceway results (.h5/.csv), plain CSV or MATLAB .mat file")
+      ->required();
+  cmd->add_option("--signal", o.signal_name, "Signal (channel, column, variable) name")->required();
+  cmd->add_option("--sample-rate", o.sample_rate,
+                  "Sample rate, e.g. \"12 kHz\" (default: from the file's time column)");
+  cmd->add_option("--bearing", o.bearing,
+                  "Catalogue name or bearing TOML file (default for a Raceway run: its bearing)");
+  cmd->add_option("--speed", o.speed,
+                  "Shaft (inner-ring) speed, e.g. \"1797 rpm\" (default: the file's *RPM "
+                  "variable, or a run's recorded speed)");
+  cmd->add_option("--speed-tolerance", o.speed_tolerance,
+                  "Relative search window of every fault frequency (slip), default 0.02")
+      ->check(CLI::Range(0.0, 0.2));
+  cmd->add_option("--band", o.band,
+                  "Envelope band LO HI instead of the full band and the kurtogram's")
+      ->expected(2);
+  cmd->add_flag("--no-prewhiten", o.no_prewhiten, "Skip cepstrum pre-whitening");
+  cmd->add_flag("--no-kurtogram", o.no_kurtogram, "Full band only (no kurtogram band)");
+  cmd->add_flag("--remove-synchronous", o.remove_synchronous,
+                "Subtract the time-synchronous average over shaft revolutions first");
+  cmd->add_option("--harmonics", o.harmonics, "Harmonics per series (default 10)")
+      ->check(CLI::Range(1, 100));
+  cmd->add_option("--threshold", o.threshold,
+                  fmt::format("Series score for a fault [dB] (default {:.1f})",
+                              analysis::kDiagnosisThresholdDb));
+  cmd->add_option("--lines", o.lines, "Supporting lines printed (default 5)");
+  cmd->add_flag("--json", o.json, "Print JSON (frequencies in Hz)");
+  cmd->callback([] { diagnose_detail::run(o); });
+}
+
+}  // namespace raceway::app

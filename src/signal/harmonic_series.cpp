@@ -1,0 +1,153 @@
+// Harmonic-series evidence against a running-median floor; methods in
+// include/raceway/signal/harmonic_series.hpp.
+#include "raceway/signal/harmonic_series.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace raceway::signal {
+namespace series_detail {
+
+// Power at bin b: the strongest of b−1, b, b+1 (a line between bins, Hann scalloping), and
+// which bin that was.
+struct BinPower {
+  double power = 0.0;
+  std::size_t bin = 0;
+};
+
+BinPower strongest_near(const std::vector<double>& amplitude, std::size_t b) {
+  BinPower best;
+  for (std::size_t j = b - 1; j <= b + 1; ++j) {
+    const double p = amplitude[j] * amplitude[j];
+    if (p > best.power) best = {p, j};
+  }
+  if (best.power == 0.0) best.bin = b;
+  return best;
+}
+
+double snr_db(double power, double floor) {
+  if (!(floor > 0.0)) return power > 0.0 ? 300.0 : 0.0;
+  return 10.0 * std::log10(std::max(power, 1e-300) / floor);
+}
+
+}  // namespace series_detail
+
+using series_detail::BinPower;
+using series_detail::snr_db;
+using series_detail::strongest_near;
+
+std::vector<double> running_median(std::span<const double> values, std::size_t half_width) {
+  const std::size_t n = values.size();
+  std::vector<double> out(n);
+  std::vector<double> window;
+  window.reserve(2 * half_width + 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t lo = k > half_width ? k - half_width : 0;
+    const std::size_t hi = std::min(n, k + half_width + 1);
+    window.assign(values.begin() + static_cast<std::ptrdiff_t>(lo),
+                  values.begin() + static_cast<std::ptrdiff_t>(hi));
+    auto middle = window.begin() + static_cast<std::ptrdiff_t>(window.size() / 2);
+    std::nth_element(window.begin(), middle, window.end());
+    out[k] = *middle;
+  }
+  return out;
+}
+
+SeriesEvidence harmonic_series_evidence(const Spectrum& spectrum,
+                                        std::span<const double> floor_power,
+                                        const SeriesSearch& search) {
+  const auto& a = spectrum.value;
+  if (floor_power.size() != a.size()) {
+    throw std::invalid_argument("harmonic_series_evidence: floor and spectrum sizes differ");
+  }
+  if (!(search.nominal > 0.0) || !std::isfinite(search.nominal)) {
+    throw std::invalid_argument("harmonic_series_evidence: nominal frequency must be > 0");
+  }
+  SeriesEvidence out;
+  out.fundamental = search.nominal;
+  const double df = spectrum.resolution;
+  if (a.size() < 4 || !(df > 0.0)) return out;
+  // Highest usable frequency: a harmonic's 3-bin neighbourhood and the search must fit.
+  const double end = static_cast<double>(a.size() - 2) * df;
+  const double top = search.max_frequency > 0.0 ? std::min(search.max_frequency, end) : end;
+  const double f_high = search.nominal * (1.0 + search.tolerance);
+  const int n = std::min(search.max_harmonics, static_cast<int>(std::floor(top / f_high)));
+  out.harmonics = std::max(n, 0);
+  if (n < 1) return out;
+
+  const auto excluded = [&](double f) {
+    if (!(search.excluded_spacing > 0.0)) return false;
+    const double order = std::round(f / search.excluded_spacing);
+    return order >= 1.0 &&
+           std::abs(f - order * search.excluded_spacing) <= search.exclusion_bins * df;
+  };
+  const auto bin_of = [&](double f) {
+    return std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(f / df)), 1, a.size() - 2);
+  };
+
+  // Search of the fundamental: every harmonic moves by ≤ half a bin per step.
+  const double step = df / (2.0 * n);
+  const double f_low = search.nominal * (1.0 - search.tolerance);
+  const auto steps = static_cast<int>(std::ceil((f_high - f_low) / step));
+  double best_score = -1.0;
+  double best_f = search.nominal;
+  for (int s = 0; s <= steps; ++s) {
+    const double f = f_low + s * step;
+    double sum = 0.0;
+    int count = 0;
+    for (int k = 1; k <= n; ++k) {
+      const double fk = k * f;
+      if (excluded(fk)) continue;
+      const std::size_t b = bin_of(fk);
+      const BinPower p = strongest_near(a, b);
+      sum += std::clamp(snr_db(p.power, floor_power[b]), 0.0, search.snr_cap_db);
+      ++count;
+    }
+    const double score = count > 0 ? sum / count : 0.0;
+    // Ties keep the value nearest the nominal (the grid is walked upwards from f_low).
+    if (score > best_score ||
+        (score == best_score && std::abs(f - search.nominal) < std::abs(best_f - search.nominal))) {
+      best_score = score;
+      best_f = f;
+    }
+  }
+  out.fundamental = best_f;
+  out.score_db = std::max(best_score, 0.0);
+
+  // The lines at the best fundamental, with their sidebands.
+  double sideband_sum = 0.0;
+  int sideband_count = 0;
+  const auto line_at = [&](int k, int m, double f) {
+    SeriesLine line;
+    line.harmonic = k;
+    line.sideband = m;
+    const std::size_t b = bin_of(f);
+    const BinPower p = strongest_near(a, b);
+    line.frequency = spectrum.frequency[p.bin];
+    line.amplitude = a[p.bin];
+    line.snr_db = snr_db(p.power, floor_power[b]);
+    return line;
+  };
+  for (int k = 1; k <= n; ++k) {
+    SeriesLine h = line_at(k, 0, k * best_f);
+    h.excluded = excluded(k * best_f);
+    if (!h.excluded) ++out.scored;
+    out.lines.push_back(h);
+    if (!(search.sideband_spacing > 0.0)) continue;
+    for (int m = 1; m <= search.sideband_orders; ++m) {
+      for (const int sign : {-1, 1}) {
+        const double f = k * best_f + sign * m * search.sideband_spacing;
+        if (!(f > df) || f > end) continue;
+        SeriesLine sb = line_at(k, sign * m, f);
+        sideband_sum += std::clamp(sb.snr_db, 0.0, search.snr_cap_db);
+        ++sideband_count;
+        out.lines.push_back(sb);
+      }
+    }
+  }
+  out.sideband_db = sideband_count > 0 ? sideband_sum / sideband_count : 0.0;
+  return out;
+}
+
+}  // namespace raceway::signal
