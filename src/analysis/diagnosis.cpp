@@ -29,48 +29,75 @@ struct BandResult {
   BandChoice choice;
   signal::Spectrum ses;
   std::vector<FamilyEvidence> families;
-  FamilyEvidence shaft;
-  double shaft_hz = 0.0;
 };
 
-// Every family's evidence in one band.
-BandResult evaluate_band(std::span<const double> x, double fs, double duration,
-                         const BearingAtSpeed& bearing, const kinematics::DefectFrequencies& f,
-                         const BandChoice& choice, const DiagnosisOptions& o) {
-  BandResult out;
-  out.choice = choice;
-  out.ses = squared_envelope_spectrum(x, fs, choice.band);
+// The SES of `x` in `band` and the running median of its power (the floor every SNR is
+// against).
+struct FlooredSpectrum {
+  signal::Spectrum ses;
+  std::vector<double> floor;
+};
+
+FlooredSpectrum floored_ses(std::span<const double> x, double fs, const signal::FrequencyBand& band,
+                            std::size_t floor_half_width) {
+  FlooredSpectrum out;
+  out.ses = squared_envelope_spectrum(x, fs, band);
   std::vector<double> power(out.ses.value.size());
   for (std::size_t k = 0; k < power.size(); ++k) power[k] = out.ses.value[k] * out.ses.value[k];
-  const std::vector<double> floor = signal::running_median(power, o.floor_half_width);
-  const double top = std::min(choice.band.width(), 0.5 * fs);
+  out.floor = signal::running_median(power, floor_half_width);
+  return out;
+}
 
+// One family's series in a floored SES, or unresolved (< minimum_periods in the record).
+FamilyEvidence family_evidence(const FlooredSpectrum& s, LineFamily family, const char* label,
+                               double nominal, signal::SeriesSearch search, double duration,
+                               double top, const DiagnosisOptions& o) {
+  FamilyEvidence e;
+  e.family = family;
+  e.label = label;
+  e.nominal = nominal;
+  e.resolved = nominal * duration >= o.minimum_periods;
+  if (!e.resolved) return e;
+  search.nominal = nominal;
+  search.tolerance = o.speed_tolerance;
+  search.max_harmonics = o.max_harmonics;
+  search.max_frequency = top;
+  e.evidence = signal::harmonic_series_evidence(s.ses, s.floor, search);
+  return e;
+}
+
+// Shaft-rate evidence (run-out, looseness: discrete, synchronous content, which pre-whitening
+// flattens by design) from the full-band SES of the record before conditioning.
+FamilyEvidence shaft_evidence(std::span<const double> raw, double fs, double duration,
+                              double shaft_hz, const DiagnosisOptions& o) {
+  const FlooredSpectrum s = floored_ses(raw, fs, {0.0, 0.5 * fs}, o.floor_half_width);
+  DiagnosisOptions shaft_options = o;
+  shaft_options.max_harmonics = std::min(o.max_harmonics, kShaftHarmonics);
+  return family_evidence(s, LineFamily::shaft, "f_shaft", shaft_hz, {}, duration, 0.5 * fs,
+                         shaft_options);
+}
+
+// Every bearing family's evidence in one band; shaft_hz is the shaft rate found (the comb the
+// series skip, the inner race's sideband spacing).
+BandResult evaluate_band(std::span<const double> x, double fs, double duration, double shaft_hz,
+                         const kinematics::DefectFrequencies& f, const BandChoice& choice,
+                         const DiagnosisOptions& o) {
+  BandResult out;
+  out.choice = choice;
+  const FlooredSpectrum s = floored_ses(x, fs, choice.band, o.floor_half_width);
+  out.ses = s.ses;
+  const double top = std::min(choice.band.width(), 0.5 * fs);
   const auto evidence = [&](LineFamily family, const char* label, double nominal,
-                            signal::SeriesSearch search) {
-    FamilyEvidence e;
-    e.family = family;
-    e.label = label;
-    e.nominal = nominal;
-    e.resolved = nominal * duration >= o.minimum_periods;
-    if (!e.resolved) return e;
-    search.nominal = nominal;
-    search.tolerance = o.speed_tolerance;
-    search.max_harmonics = o.max_harmonics;
-    search.max_frequency = top;
-    e.evidence = signal::harmonic_series_evidence(out.ses, floor, search);
-    return e;
+                            const signal::SeriesSearch& search) {
+    return family_evidence(s, family, label, nominal, search, duration, top, o);
   };
-  // Shaft first: its found rate is the comb the bearing families skip and the inner sidebands.
-  out.shaft = evidence(LineFamily::shaft, "f_shaft", bearing.shaft_hz, {});
-  const bool shaft_seen = out.shaft.resolved && out.shaft.evidence.score_db >= o.threshold_db;
-  out.shaft_hz = shaft_seen ? out.shaft.evidence.fundamental : bearing.shaft_hz;
   signal::SeriesSearch skip_shaft;
-  skip_shaft.excluded_spacing = out.shaft_hz;
+  skip_shaft.excluded_spacing = shaft_hz;
   FamilyEvidence cage = evidence(LineFamily::cage, "FTF", f.ftf, skip_shaft);
   const double ftf =
       cage.resolved && cage.evidence.score_db >= o.threshold_db ? cage.evidence.fundamental : f.ftf;
   signal::SeriesSearch inner = skip_shaft;
-  inner.sideband_spacing = out.shaft_hz;
+  inner.sideband_spacing = shaft_hz;
   signal::SeriesSearch element = skip_shaft;
   element.sideband_spacing = ftf;
   out.families.push_back(evidence(LineFamily::outer, "BPFO", f.bpfo, skip_shaft));
@@ -157,6 +184,7 @@ using diagnosis_detail::evaluate_band;
 using diagnosis_detail::family_json;
 using diagnosis_detail::find_family;
 using diagnosis_detail::LineFamily;
+using diagnosis_detail::shaft_evidence;
 
 std::string verdict_name(signal::LineFamily verdict) {
   return verdict == LineFamily::none ? "none" : std::string(signal::family_name(verdict));
@@ -179,6 +207,12 @@ Diagnosis diagnose(std::span<const double> samples, double sample_rate,
   d.frequencies = kinematics::defect_frequencies(bearing.bearing, bearing.shaft_hz);
   const auto& f = d.frequencies;
   const double duration = static_cast<double>(samples.size()) / sample_rate;
+
+  // Shaft-rate evidence and the shaft rate the bearing families use: from the record as given.
+  d.shaft = shaft_evidence(samples, sample_rate, duration, bearing.shaft_hz, o);
+  d.shaft_hz = d.shaft.resolved && d.shaft.evidence.score_db >= o.threshold_db
+                   ? d.shaft.evidence.fundamental
+                   : bearing.shaft_hz;
 
   // 1. Conditioning.
   std::vector<double> x(samples.begin(), samples.end());
@@ -219,7 +253,7 @@ Diagnosis diagnose(std::span<const double> samples, double sample_rate,
   // 3. Evidence in every band; 4. the band whose best bearing family scores highest.
   std::optional<BandResult> chosen;
   for (const auto& c : candidates) {
-    BandResult r = evaluate_band(x, sample_rate, duration, bearing, f, c, o);
+    BandResult r = evaluate_band(x, sample_rate, duration, d.shaft_hz, f, c, o);
     d.candidates.push_back(r.choice);
     // Ranked as the verdict is: a passing race/element series, then a passing cage series,
     // then the score.
@@ -235,8 +269,6 @@ Diagnosis diagnose(std::span<const double> samples, double sample_rate,
   }
   d.band = chosen->choice;
   d.families = std::move(chosen->families);
-  d.shaft = std::move(chosen->shaft);
-  d.shaft_hz = chosen->shaft_hz;
   d.squared_envelope = std::move(chosen->ses);
 
   // Verdict: the best race or element series that passes; a cage series only when none does

@@ -13,7 +13,9 @@
 //     signal/harmonic_series.hpp, the fundamental searched within ±speed_tolerance, the shaft
 //     harmonics excluded from the bearing families' series, sidebands ±f_shaft (inner) and ±FTF
 //     (element) listed;
-//  4. the band whose best bearing family scores highest is used; the verdict is that family when
+//  4. the band whose best bearing family scores highest (shaft evidence: from the full-band SES of
+//  the record before conditioning, which pre-whitening would flatten) is used; the verdict is that
+//  family when
 //     its score reaches the threshold, else `none`. Shaft evidence (1×, 2× … f_shaft: run-out,
 //     looseness) is reported and never a verdict. The cage is the verdict only when no race or
 //     element series passes: an FTF series is also what an element defect (it travels with the
@@ -36,10 +38,17 @@
 
 namespace raceway::analysis {
 
-/// Score threshold for "fault found" [dB]. Calibrated on white noise through the whole chain
-/// (tests/analysis/diagnosis_test.cpp: the largest bearing-family score of 100 Gaussian
-/// records, 10 s at 12 kHz, stays below it in ≥ 99 of them), not on measured records.
-inline constexpr double kDiagnosisThresholdDb = 8.0;
+/// Score threshold for "fault found" [dB]. Calibrated on white noise through the whole chain,
+/// not on measured records: one scored line of noise (the strongest of 3 bins of an exponential
+/// power over its median) has a clamped SNR of mean 3.58 dB, standard deviation 2.46 dB, so a
+/// series mean of N lines has σ = 2.46/√N dB, and the search (±2 %, two bands, four families)
+/// maximises over some hundreds of trials. Measured on Gaussian records (10 s and 5 s at
+/// 12 kHz): largest score 9.3–9.6 dB, from kurtogram bands where only N = 3 harmonics fit;
+/// tests/analysis/diagnosis_test.cpp holds it below this in ≥ 49 of 50 records.
+inline constexpr double kDiagnosisThresholdDb = 10.0;
+
+/// Harmonics of the shaft-rate series (1×, 2×, 3×: run-out, looseness).
+inline constexpr int kShaftHarmonics = 3;
 
 struct DiagnosisOptions {
   bool prewhiten = true;                        ///< cepstrum pre-whitening

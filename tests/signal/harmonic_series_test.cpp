@@ -1,0 +1,74 @@
+// signal/harmonic_series: the score of a comb against a flat floor, the search of a slipping
+// fundamental, the cap that keeps one strong line from making a series, and the exclusion comb.
+#include "raceway/signal/harmonic_series.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace raceway::signal {
+namespace {
+
+// A flat spectrum of 1 (floor power 1) on Δf = 0.1 Hz up to 1 kHz with lines of amplitude
+// `height` at k·f0 (the bin nearest).
+Spectrum comb_spectrum(double f0, int count, double height, bool first_only = false) {
+  Spectrum s;
+  s.resolution = 0.1;
+  for (int k = 0; k <= 10000; ++k) {
+    s.frequency.push_back(0.1 * k);
+    s.value.push_back(1.0);
+  }
+  for (int k = 1; k <= count; ++k) {
+    if (first_only && k > 1) break;
+    s.value[static_cast<std::size_t>(std::lround(k * f0 / 0.1))] = height;
+  }
+  return s;
+}
+
+TEST(HarmonicSeries, RunningMedianIsRobustToLines) {
+  std::vector<double> v(101, 1.0);
+  v[50] = 1000.0;
+  const auto m = running_median(v, 5);
+  EXPECT_DOUBLE_EQ(m[50], 1.0);
+  EXPECT_EQ(m.size(), v.size());
+}
+
+// Ten harmonics 30 dB above the floor (amplitude √1000) at f0 = 101.5 Hz, searched from the
+// nominal 100 Hz ± 2 %: the fundamental found within one search step of 101.5 Hz·(bin rounding)
+// and the score at the 20 dB cap; sidebands absent → sideband score 0.
+TEST(HarmonicSeries, FindsTheSlippedCombAtTheCap) {
+  const Spectrum s = comb_spectrum(101.5, 10, std::sqrt(1000.0));
+  const std::vector<double> floor(s.value.size(), 1.0);
+  const auto e = harmonic_series_evidence(s, floor, {.nominal = 100.0, .sideband_spacing = 30.0});
+  EXPECT_NEAR(e.fundamental, 101.5, 0.02);  // ±1 bin at the 9th harmonic
+  EXPECT_DOUBLE_EQ(e.score_db, 20.0);
+  EXPECT_EQ(e.harmonics, 9);  // 10·101.5·1.02 > 1 kHz, the spectrum's end
+  EXPECT_DOUBLE_EQ(e.sideband_db, 0.0);
+  EXPECT_NEAR(e.lines.front().snr_db, 30.0, 1e-9);
+}
+
+// One line only (40 dB) and no series: the score is cap/N = 20/9 dB, far below a series.
+TEST(HarmonicSeries, OneStrongLineIsNotASeries) {
+  const Spectrum s = comb_spectrum(100.0, 1, 100.0, true);
+  const std::vector<double> floor(s.value.size(), 1.0);
+  const auto e = harmonic_series_evidence(s, floor, {.nominal = 100.0});
+  EXPECT_NEAR(e.score_db, 20.0 / 9.0, 1e-9);
+}
+
+// Harmonics on the excluded comb (every 50 Hz: k = 1 … 9 of 100 Hz all are) are listed, marked,
+// not scored.
+TEST(HarmonicSeries, ExcludedCombIsNotScored) {
+  const Spectrum s = comb_spectrum(100.0, 9, 10.0);
+  const std::vector<double> floor(s.value.size(), 1.0);
+  const auto e = harmonic_series_evidence(
+      s, floor, {.nominal = 100.0, .tolerance = 0.0, .excluded_spacing = 50.0});
+  EXPECT_EQ(e.scored, 0);
+  EXPECT_DOUBLE_EQ(e.score_db, 0.0);
+  for (const auto& l : e.lines) EXPECT_TRUE(l.excluded);
+  EXPECT_THROW(harmonic_series_evidence(s, std::vector<double>(3), {.nominal = 100.0}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace raceway::signal
