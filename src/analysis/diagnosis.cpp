@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -63,6 +64,14 @@ FamilyEvidence family_evidence(const FlooredSpectrum& s, LineFamily family, cons
   search.max_harmonics = o.max_harmonics;
   search.max_frequency = top;
   e.evidence = signal::harmonic_series_evidence(s.ses, s.floor, search);
+  const auto& v = e.evidence;
+  e.scored_lines = v.scored + v.sidebands;
+  e.score_db = e.scored_lines > 0
+                   ? (v.score_db * v.scored + v.sideband_db * v.sidebands) / e.scored_lines
+                   : 0.0;
+  e.threshold_db = series_threshold_db(e.scored_lines, o.significance);
+  e.significance = series_significance(e.score_db, e.scored_lines);
+  e.passes = v.scored > 0 && e.significance >= o.significance;
   return e;
 }
 
@@ -73,8 +82,14 @@ FamilyEvidence shaft_evidence(std::span<const double> raw, double fs, double dur
   const FlooredSpectrum s = floored_ses(raw, fs, {0.0, 0.5 * fs}, o.floor_half_width);
   DiagnosisOptions shaft_options = o;
   shaft_options.max_harmonics = std::min(o.max_harmonics, kShaftHarmonics);
-  return family_evidence(s, LineFamily::shaft, "f_shaft", shaft_hz, {}, duration, 0.5 * fs,
-                         shaft_options);
+  FamilyEvidence e = family_evidence(s, LineFamily::shaft, "f_shaft", shaft_hz, {}, duration,
+                                     0.5 * fs, shaft_options);
+  // Run-out alone is one line (1×): it counts by itself at the one-line threshold.
+  if (e.resolved && !e.passes && !e.evidence.lines.empty() &&
+      e.evidence.lines.front().snr_db >= series_threshold_db(1, o.significance)) {
+    e.passes = true;
+  }
+  return e;
 }
 
 // Every bearing family's evidence in one band; shaft_hz is the shaft rate found (the comb the
@@ -92,29 +107,29 @@ BandResult evaluate_band(std::span<const double> x, double fs, double duration, 
     return family_evidence(s, family, label, nominal, search, duration, top, o);
   };
   signal::SeriesSearch skip_shaft;
-  skip_shaft.excluded_spacing = shaft_hz;
+  skip_shaft.excluded_spacings = {shaft_hz};
   FamilyEvidence cage = evidence(LineFamily::cage, "FTF", f.ftf, skip_shaft);
-  const double ftf =
-      cage.resolved && cage.evidence.score_db >= o.threshold_db ? cage.evidence.fundamental : f.ftf;
+  const double ftf = cage.passes ? cage.evidence.fundamental : f.ftf;
   signal::SeriesSearch inner = skip_shaft;
   inner.sideband_spacing = shaft_hz;
+  // An element series that sits on a present cage comb is that comb (2·BSF = 11.83 FTF for a
+  // 6205: within the search of the 12th FTF harmonic), not an element defect.
   signal::SeriesSearch element = skip_shaft;
   element.sideband_spacing = ftf;
+  if (cage.passes) element.excluded_spacings.push_back(ftf);
   out.families.push_back(evidence(LineFamily::outer, "BPFO", f.bpfo, skip_shaft));
   out.families.push_back(evidence(LineFamily::inner, "BPFI", f.bpfi, inner));
   out.families.push_back(evidence(LineFamily::element, "2xBSF", f.element_defect, element));
   out.families.push_back(std::move(cage));
   std::stable_sort(out.families.begin(), out.families.end(),
                    [](const FamilyEvidence& a, const FamilyEvidence& b) {
-                     const double sa = a.resolved ? a.evidence.score_db : -1.0;
-                     const double sb = b.resolved ? b.evidence.score_db : -1.0;
-                     return sa > sb;
+                     const double za = a.resolved ? a.significance : -1e9;
+                     const double zb = b.resolved ? b.significance : -1e9;
+                     return za > zb;
                    });
   // The band's figure of merit: its best race or element series, or its cage series when none
   // of those passes (the verdict's own rule, below).
-  const auto passes = [&](const FamilyEvidence* e) {
-    return e != nullptr && e->evidence.score_db >= o.threshold_db;
-  };
+  const auto passes = [](const FamilyEvidence* e) { return e != nullptr && e->passes; };
   const FamilyEvidence* race = nullptr;  // best resolved race or element series
   const FamilyEvidence* ftf_series = nullptr;
   const FamilyEvidence* any = nullptr;
@@ -129,7 +144,9 @@ BandResult evaluate_band(std::span<const double> x, double fs, double duration, 
   }
   const FamilyEvidence* best = passes(race) ? race : passes(ftf_series) ? ftf_series : any;
   out.choice.best_family = best != nullptr ? best->family : LineFamily::none;
-  out.choice.best_score_db = best != nullptr ? best->evidence.score_db : 0.0;
+  out.choice.best_score_db = best != nullptr ? best->score_db : 0.0;
+  out.choice.best_significance = best != nullptr ? best->significance : 0.0;
+  out.choice.passes = passes(best);
   return out;
 }
 
@@ -151,7 +168,12 @@ nlohmann::json family_json(const FamilyEvidence& e) {
     return j;
   }
   j["fundamental"] = e.evidence.fundamental;
-  j["score_db"] = e.evidence.score_db;
+  j["score_db"] = e.score_db;
+  j["harmonic_db"] = e.evidence.score_db;
+  j["scored_lines"] = e.scored_lines;
+  j["threshold_db"] = e.threshold_db;
+  j["significance"] = e.significance;
+  j["passes"] = e.passes;
   j["sideband_db"] = e.evidence.sideband_db;
   j["harmonics"] = e.evidence.harmonics;
   j["lines"] = nlohmann::json::array();
@@ -171,7 +193,8 @@ nlohmann::json band_json(const BandChoice& b) {
                       {"high", b.band.high},
                       {"source", b.source},
                       {"best_family", verdict_name(b.best_family)},
-                      {"best_score_db", b.best_score_db}};
+                      {"best_score_db", b.best_score_db},
+                      {"best_significance", b.best_significance}};
   if (b.source == "kurtogram") j["spectral_kurtosis"] = b.spectral_kurtosis;
   return j;
 }
@@ -185,6 +208,16 @@ using diagnosis_detail::family_json;
 using diagnosis_detail::find_family;
 using diagnosis_detail::LineFamily;
 using diagnosis_detail::shaft_evidence;
+
+double series_threshold_db(int scored_lines, double significance) {
+  if (scored_lines <= 0) return std::numeric_limits<double>::infinity();
+  return kNoiseLineMeanDb + significance * kNoiseLineSdDb / std::sqrt(scored_lines);
+}
+
+double series_significance(double score_db, int scored_lines) {
+  if (scored_lines <= 0) return 0.0;
+  return (score_db - kNoiseLineMeanDb) * std::sqrt(scored_lines) / kNoiseLineSdDb;
+}
 
 std::string verdict_name(signal::LineFamily verdict) {
   return verdict == LineFamily::none ? "none" : std::string(signal::family_name(verdict));
@@ -203,16 +236,14 @@ Diagnosis diagnose(std::span<const double> samples, double sample_rate,
         fmt::format("diagnose: need at least 512 samples, got {}", samples.size()));
   }
   Diagnosis d;
-  d.threshold_db = o.threshold_db;
+  d.significance = o.significance;
   d.frequencies = kinematics::defect_frequencies(bearing.bearing, bearing.shaft_hz);
   const auto& f = d.frequencies;
   const double duration = static_cast<double>(samples.size()) / sample_rate;
 
   // Shaft-rate evidence and the shaft rate the bearing families use: from the record as given.
   d.shaft = shaft_evidence(samples, sample_rate, duration, bearing.shaft_hz, o);
-  d.shaft_hz = d.shaft.resolved && d.shaft.evidence.score_db >= o.threshold_db
-                   ? d.shaft.evidence.fundamental
-                   : bearing.shaft_hz;
+  d.shaft_hz = d.shaft.passes ? d.shaft.evidence.fundamental : bearing.shaft_hz;
 
   // 1. Conditioning.
   std::vector<double> x(samples.begin(), samples.end());
@@ -258,12 +289,12 @@ Diagnosis diagnose(std::span<const double> samples, double sample_rate,
     // Ranked as the verdict is: a passing race/element series, then a passing cage series,
     // then the score.
     const auto tier = [&](const BandChoice& c) {
-      if (c.best_score_db < o.threshold_db) return 0;
+      if (!c.passes) return 0;
       return c.best_family == LineFamily::cage ? 1 : 2;
     };
     if (!chosen || tier(r.choice) > tier(chosen->choice) ||
         (tier(r.choice) == tier(chosen->choice) &&
-         r.choice.best_score_db > chosen->choice.best_score_db)) {
+         r.choice.best_significance > chosen->choice.best_significance)) {
       chosen = std::move(r);
     }
   }
@@ -275,9 +306,7 @@ Diagnosis diagnose(std::span<const double> samples, double sample_rate,
   // (FTF is also the modulation of element defects and of a race defect's load-zone passage).
   const std::string band_text =
       fmt::format("{} {:.0f}-{:.0f} Hz", d.band.source, d.band.band.low, d.band.band.high);
-  const auto passes = [&](const FamilyEvidence& e) {
-    return e.resolved && e.evidence.score_db >= o.threshold_db;
-  };
+  const auto passes = [](const FamilyEvidence& e) { return e.passes; };
   const FamilyEvidence* winner = nullptr;
   for (const auto& e : d.families) {  // sorted by score
     if (e.family != LineFamily::cage && passes(e)) {
@@ -290,17 +319,21 @@ Diagnosis diagnose(std::span<const double> samples, double sample_rate,
   if (winner == nullptr) {
     const FamilyEvidence& best = d.families.front();
     d.verdict = LineFamily::none;
-    d.reason =
-        fmt::format("no family's series reaches {:.1f} dB (best {} {:.1f} dB, {})", o.threshold_db,
-                    best.label, best.resolved ? best.evidence.score_db : 0.0, band_text);
+    d.reason = fmt::format(
+        "no family's series reaches {:.1f} sigma above noise (best {} {:.1f} dB, "
+        "{:.1f} sigma, threshold {:.1f} dB; {})",
+        o.significance, best.label, best.resolved ? best.score_db : 0.0, best.significance,
+        best.threshold_db, band_text);
   } else {
     d.verdict = winner->family;
-    d.reason =
-        fmt::format("{} series {:.1f} dB above the floor ({} harmonics scored, {})", winner->label,
-                    winner->evidence.score_db, winner->evidence.scored, band_text);
+    d.reason = fmt::format(
+        "{} series {:.1f} dB above the floor, {:.1f} sigma ({} lines scored, "
+        "threshold {:.1f} dB; {})",
+        winner->label, winner->score_db, winner->significance, winner->scored_lines,
+        winner->threshold_db, band_text);
     if (winner != &d.families.front()) {
       d.reason += fmt::format("; the stronger {} series {:.1f} dB is read as its modulation",
-                              d.families.front().label, d.families.front().evidence.score_db);
+                              d.families.front().label, d.families.front().score_db);
     }
   }
   return d;
@@ -310,7 +343,7 @@ nlohmann::json diagnosis_json(const Diagnosis& d) {
   nlohmann::json j;
   j["verdict"] = verdict_name(d.verdict);
   j["reason"] = d.reason;
-  j["threshold_db"] = d.threshold_db;
+  j["significance"] = d.significance;
   j["families"] = nlohmann::json::array();
   for (const auto& e : d.families) j["families"].push_back(family_json(e));
   j["shaft"] = family_json(d.shaft);

@@ -35,7 +35,7 @@ struct Options {
   bool no_kurtogram = false;
   bool remove_synchronous = false;
   int harmonics = 10;
-  double threshold = analysis::kDiagnosisThresholdDb;
+  double significance = analysis::kDiagnosisSignificance;
   std::size_t lines = 5;
   bool json = false;
 };
@@ -82,8 +82,8 @@ void print_text(const Options& o, const io::SampledSignal& input, const analysis
                  ? fmt::format(", spectral kurtosis {:.3g}", d.band.spectral_kurtosis)
                  : "");
   fmt::print("verdict: {}  ({})\n\n", analysis::verdict_name(d.verdict), d.reason);
-  fmt::print("{:<8} {:<8} {:>12} {:>12} {:>9} {:>9}\n", "family", "line", "nominal [Hz]",
-             "found [Hz]", "score dB", "sideb. dB");
+  fmt::print("{:<8} {:<8} {:>12} {:>12} {:>9} {:>9} {:>7} {:>9}\n", "family", "line",
+             "nominal [Hz]", "found [Hz]", "score dB", "thresh dB", "sigma", "sideb. dB");
   auto rows = d.families;
   rows.push_back(d.shaft);
   for (const auto& e : rows) {
@@ -92,9 +92,9 @@ void print_text(const Options& o, const io::SampledSignal& input, const analysis
                  e.nominal, "-", "unresolved");
       continue;
     }
-    fmt::print("{:<8} {:<8} {:>12.4f} {:>12.4f} {:>9.1f} {:>9.1f}\n", signal::family_name(e.family),
-               e.label, e.nominal, e.evidence.fundamental, e.evidence.score_db,
-               e.evidence.sideband_db);
+    fmt::print("{:<8} {:<8} {:>12.4f} {:>12.4f} {:>9.1f} {:>9.1f} {:>7.1f} {:>9.1f}\n",
+               signal::family_name(e.family), e.label, e.nominal, e.evidence.fundamental,
+               e.score_db, e.threshold_db, e.significance, e.evidence.sideband_db);
   }
   const auto& best = d.families.front();
   if (!best.resolved) return;
@@ -126,7 +126,7 @@ void run(const Options& o) {
   options.remove_synchronous = o.remove_synchronous;
   options.speed_tolerance = o.speed_tolerance;
   options.max_harmonics = o.harmonics;
-  options.threshold_db = o.threshold;
+  options.significance = o.significance;
   const double fs = input.sample_rate;
   if (!o.band.empty()) {
     const double lo = parse_option_quantity(o.band[0], units::Dimension::frequency, "--band");
@@ -191,9 +191,10 @@ void add_diagnose_command(CLI::App& app) {
                 "Subtract the time-synchronous average over shaft revolutions first");
   cmd->add_option("--harmonics", o.harmonics, "Harmonics per series (default 10)")
       ->check(CLI::Range(1, 100));
-  cmd->add_option("--threshold", o.threshold,
-                  fmt::format("Series score for a fault [dB] (default {:.1f})",
-                              analysis::kDiagnosisThresholdDb));
+  cmd->add_option("--significance", o.significance,
+                  fmt::format("Standard deviations above a noise series for a fault (default "
+                              "{:.1f})",
+                              analysis::kDiagnosisSignificance));
   cmd->add_option("--lines", o.lines, "Supporting lines printed (default 5)");
   cmd->add_flag("--json", o.json, "Print JSON (frequencies in Hz)");
   cmd->callback([] { diagnose_detail::run(o); });

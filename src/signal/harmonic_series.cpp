@@ -77,10 +77,12 @@ SeriesEvidence harmonic_series_evidence(const Spectrum& spectrum,
   if (n < 1) return out;
 
   const auto excluded = [&](double f) {
-    if (!(search.excluded_spacing > 0.0)) return false;
-    const double order = std::round(f / search.excluded_spacing);
-    return order >= 1.0 &&
-           std::abs(f - order * search.excluded_spacing) <= search.exclusion_bins * df;
+    for (const double spacing : search.excluded_spacings) {
+      if (!(spacing > 0.0)) continue;
+      const double order = std::round(f / spacing);
+      if (order >= 1.0 && std::abs(f - order * spacing) <= search.exclusion_bins * df) return true;
+    }
+    return false;
   };
   const auto bin_of = [&](double f) {
     return std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(f / df)), 1, a.size() - 2);
@@ -134,7 +136,7 @@ SeriesEvidence harmonic_series_evidence(const Spectrum& spectrum,
     h.excluded = excluded(k * best_f);
     if (!h.excluded) ++out.scored;
     out.lines.push_back(h);
-    if (!(search.sideband_spacing > 0.0)) continue;
+    if (!(search.sideband_spacing > 0.0) || h.excluded) continue;
     for (int m = 1; m <= search.sideband_orders; ++m) {
       for (const int sign : {-1, 1}) {
         const double f = k * best_f + sign * m * search.sideband_spacing;
@@ -147,6 +149,7 @@ SeriesEvidence harmonic_series_evidence(const Spectrum& spectrum,
     }
   }
   out.sideband_db = sideband_count > 0 ? sideband_sum / sideband_count : 0.0;
+  out.sidebands = sideband_count;
   return out;
 }
 

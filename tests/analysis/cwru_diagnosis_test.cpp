@@ -61,7 +61,7 @@ TEST(CwruDiagnosis, RaceFaultsAndHealthyRecord) {
 
 // X105 (inner race 0.007 in, 1797 rpm): the BPFI series is found within 0.5 % of the kinematic
 // 5.4152 f_shaft (the elements slip: the measured line is 0.3 % low, docs/analysis.md), with its
-// first harmonic > 20 dB above the floor and the ±f_shaft sidebands above the threshold.
+// first harmonic > 20 dB above the floor and the ±f_shaft sidebands above the threshold of their own count.
 TEST(CwruDiagnosis, InnerRaceSeriesAndSidebands) {
   const std::string dir = cwru_diagnosis_directory();
   if (dir.empty()) {
@@ -74,7 +74,7 @@ TEST(CwruDiagnosis, InnerRaceSeriesAndSidebands) {
   EXPECT_NEAR(inner.evidence.fundamental, bpfi, 0.005 * bpfi);
   ASSERT_FALSE(inner.evidence.lines.empty());
   EXPECT_GT(inner.evidence.lines.front().snr_db, 20.0);
-  EXPECT_GT(inner.evidence.sideband_db, kDiagnosisThresholdDb);
+  EXPECT_GT(inner.evidence.sideband_db, series_threshold_db(inner.evidence.sidebands));
 }
 
 }  // namespace

@@ -36,9 +36,7 @@ int verdict_count(const test::FaultTrain& train, LineFamily expected, int seeds)
 }
 
 // Outer race: impacts at BPFO (1 % random slip) exciting 3 kHz, −10 dB SNR → `outer` ≥ 19/20.
-// NOT MET YET (issue 13 acceptance): 16/20 at the 10 dB threshold (10 s records; 15/20 at 5 s).
-// Disabled rather than loosened; docs/diagnosis.md "Not done yet".
-TEST(Diagnosis, DISABLED_OuterRaceTrainInNoise) {
+TEST(Diagnosis, OuterRaceTrainInNoise) {
   const auto f = kinematics::defect_frequencies(bearing_6205().bearing, 1797.0 / 60.0);
   test::FaultTrain train;
   train.rate = f.bpfo;
@@ -47,8 +45,7 @@ TEST(Diagnosis, DISABLED_OuterRaceTrainInNoise) {
 
 // Inner race: impacts at BPFI, strength 1 + 0.8 cos 2π f_shaft t (the defect turns through the
 // load zone), −10 dB SNR → `inner` ≥ 19/20, and the sidebands ±f_shaft stand out.
-// NOT MET YET: 5/20 at the 10 dB threshold (10 s; 10/20 at 5 s). Disabled, not loosened.
-TEST(Diagnosis, DISABLED_InnerRaceTrainWithShaftModulation) {
+TEST(Diagnosis, InnerRaceTrainWithShaftModulation) {
   const double shaft = 1797.0 / 60.0;
   const auto f = kinematics::defect_frequencies(bearing_6205().bearing, shaft);
   test::FaultTrain train;
@@ -60,9 +57,9 @@ TEST(Diagnosis, DISABLED_InnerRaceTrainWithShaftModulation) {
   const Diagnosis d =
       diagnose(test::fault_train_record(train, 7), train.sample_rate, bearing_6205());
   ASSERT_EQ(d.verdict, LineFamily::inner);
-  // Sidebands: 2 per harmonic; noise gives 3.58 dB per line, σ 2.46 dB (diagnosis.hpp), so a
-  // mean of 2N ≥ 6 lines above 3.58 + 3·2.46/√6 = 6.6 dB is modulation, not noise.
-  EXPECT_GT(d.families.front().evidence.sideband_db, 6.6);
+  // Sidebands: 2 per harmonic, 20 lines; noise gives 3.58 dB per line, σ 2.46 dB
+  // (diagnosis.hpp), so a sideband mean above 3.58 + 5·2.46/√20 = 6.3 dB is modulation.
+  EXPECT_GT(d.families.front().evidence.sideband_db, 6.3);
   // The fundamental found is the train's rate within one search step of the mean spacing
   // (1 % slip leaves the mean rate unchanged): |Δf| < 0.2 % of BPFI.
   EXPECT_NEAR(d.families.front().evidence.fundamental, f.bpfi, 0.002 * f.bpfi);
@@ -84,7 +81,7 @@ TEST(Diagnosis, ShaftRunOutGivesNoneWithShaftEvidence) {
   const Diagnosis d = diagnose(x, fs, bearing_6205());
   EXPECT_EQ(d.verdict, LineFamily::none) << d.reason;
   ASSERT_TRUE(d.shaft.resolved);
-  EXPECT_GT(d.shaft.evidence.score_db, kDiagnosisThresholdDb);
+  EXPECT_TRUE(d.shaft.passes) << d.shaft.significance;
   EXPECT_NEAR(d.shaft_hz, shaft, 0.001 * shaft);
 }
 
@@ -98,21 +95,28 @@ TEST(Diagnosis, WhiteNoiseFalseAlarmRate) {
   EXPECT_GE(none, 19);
 }
 
-// The threshold's calibration: the largest bearing-family score of Gaussian noise through the
-// whole chain (10 s at 12 kHz, pre-whitened, full band and kurtogram band) stays below
-// kDiagnosisThresholdDb in ≥ 49 of 50 records (a false-alarm rate ≤ 2 %).
-TEST(Diagnosis, ThresholdAboveTheNoiseScores) {
+// The threshold's calibration: the largest significance of a bearing family of Gaussian noise
+// through the whole chain (10 s at 12 kHz, pre-whitened, full band and kurtogram band) stays
+// below kDiagnosisSignificance in ≥ 49 of 50 records (a false-alarm rate ≤ 2 %).
+TEST(Diagnosis, SignificanceAboveTheNoise) {
   int below = 0;
   double worst = 0.0;
   for (std::uint32_t seed = 1; seed <= 50; ++seed) {
     const auto x = test::white_noise(120000, 1000 + seed);
     const Diagnosis d = diagnose(x, 12000.0, bearing_6205());
     double best = 0.0;
-    for (const auto& e : d.families) best = std::max(best, e.evidence.score_db);
+    for (const auto& e : d.families) best = std::max(best, e.significance);
     worst = std::max(worst, best);
-    if (best < kDiagnosisThresholdDb) ++below;
+    if (best < kDiagnosisSignificance) ++below;
   }
-  EXPECT_GE(below, 49) << "largest noise score " << worst << " dB";
+  EXPECT_GE(below, 49) << "largest noise significance " << worst;
+}
+
+// The threshold in dB: 5 standard deviations of the mean of n noise lines.
+TEST(Diagnosis, SeriesThresholdFormula) {
+  EXPECT_NEAR(series_threshold_db(10), 3.58 + 5.0 * 2.46 / std::sqrt(10.0), 1e-12);
+  EXPECT_NEAR(series_significance(series_threshold_db(7), 7), kDiagnosisSignificance, 1e-12);
+  EXPECT_TRUE(std::isinf(series_threshold_db(0)));
 }
 
 // A 1 s record at 900 rpm: FTF ≈ 5.97 Hz gives 6 periods (< 10) → cage unresolved, the other

@@ -56,7 +56,8 @@ TEST_F(DiagnoseCli, OuterRaceJson) {
   ASSERT_FALSE(j["families"].empty());
   const auto& best = j["families"][0];
   EXPECT_EQ(best["family"], "outer");
-  EXPECT_GE(best["score_db"].get<double>(), j["threshold_db"].get<double>());
+  EXPECT_GE(best["score_db"].get<double>(), best["threshold_db"].get<double>());
+  EXPECT_GE(best["significance"].get<double>(), j["significance"].get<double>());
   const double bpfo = j["fault_frequencies"]["outer"].get<double>();
   EXPECT_NEAR(best["fundamental"].get<double>(), bpfo, 0.02 * bpfo);
   ASSERT_FALSE(best["lines"].empty());

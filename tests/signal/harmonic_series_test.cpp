@@ -62,7 +62,7 @@ TEST(HarmonicSeries, ExcludedCombIsNotScored) {
   const Spectrum s = comb_spectrum(100.0, 9, 10.0);
   const std::vector<double> floor(s.value.size(), 1.0);
   const auto e = harmonic_series_evidence(
-      s, floor, {.nominal = 100.0, .tolerance = 0.0, .excluded_spacing = 50.0});
+      s, floor, {.nominal = 100.0, .tolerance = 0.0, .excluded_spacings = {50.0}});
   EXPECT_EQ(e.scored, 0);
   EXPECT_DOUBLE_EQ(e.score_db, 0.0);
   for (const auto& l : e.lines) EXPECT_TRUE(l.excluded);

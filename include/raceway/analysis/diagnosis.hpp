@@ -11,17 +11,19 @@
 //     carry the modulation it is read for: 16 Hz cannot carry 158 Hz); a user band replaces both;
 //  3. in each band, the squared envelope spectrum (SES); per family the harmonic-series score of
 //     signal/harmonic_series.hpp, the fundamental searched within ±speed_tolerance, the shaft
-//     harmonics excluded from the bearing families' series, sidebands ±f_shaft (inner) and ±FTF
-//     (element) listed;
-//  4. the band whose best bearing family scores highest (shaft evidence: from the full-band SES of
-//  the record before conditioning, which pre-whitening would flatten) is used; the verdict is that
-//  family when
-//     its score reaches the threshold, else `none`. Shaft evidence (1×, 2× … f_shaft: run-out,
-//     looseness) is reported and never a verdict. The cage is the verdict only when no race or
-//     element series passes: an FTF series is also what an element defect (it travels with the
-//     cage through the load zone) and a race defect's load-zone passage modulate with, and the
-//     FTF comb holds BPFO itself (BPFO = Z·FTF with the outer ring fixed). A family whose
-//     fundamental gives fewer than 10 periods in the record is unresolved: listed, not scored.
+//     harmonics excluded from the bearing families' series; the inner race's pattern adds the
+//     sidebands ±f_shaft of every harmonic, the element's ±FTF, and the family's score is the
+//     mean over its whole pattern (a race series without its modulation scores lower);
+//  4. the band whose best bearing family is most significant (shaft evidence: from the full-band
+//  SES of the record before conditioning, which pre-whitening would flatten) is used; the verdict
+//  is that family when
+//     its significance reaches kDiagnosisSignificance, else `none`. Shaft evidence (1×, 2× …
+//     f_shaft: run-out, looseness) is reported and never a verdict. The cage is the verdict only
+//     when no race or element series passes: an FTF series is also what an element defect (it
+//     travels with the cage through the load zone) and a race defect's load-zone passage modulate
+//     with, and the FTF comb holds BPFO itself (BPFO = Z·FTF with the outer ring fixed). A family
+//     whose fundamental gives fewer than 10 periods in the record is unresolved: listed, not
+//     scored.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -38,16 +40,30 @@
 
 namespace raceway::analysis {
 
-/// Score threshold for "fault found" [dB]. Calibrated on white noise through the whole chain,
-/// not on measured records: one scored line of noise (the strongest of 3 bins of an exponential
-/// power over its median) has a clamped SNR of mean 3.58 dB, standard deviation 2.46 dB, so a
-/// series mean of N lines has σ = 2.46/√N dB, and the search (±2 %, two bands, four families)
-/// maximises over some hundreds of trials. Measured on Gaussian records (10 s and 5 s at
-/// 12 kHz): largest score 9.3–9.6 dB, from kurtogram bands where only N = 3 harmonics fit;
-/// tests/analysis/diagnosis_test.cpp holds it below this in ≥ 49 of 50 records.
-inline constexpr double kDiagnosisThresholdDb = 10.0;
+/// Noise statistics of one scored line: for Gaussian noise the SES power of a bin over its
+/// running median is exponential/ln 2; the strongest of 3 bins, in dB clamped to [0, 20], has
+/// mean 3.58 dB and standard deviation 2.46 dB (2·10⁶ draws; adjacent Hann bins are correlated,
+/// which lowers both: conservative).
+inline constexpr double kNoiseLineMeanDb = 3.58;
+inline constexpr double kNoiseLineSdDb = 2.46;
 
-/// Harmonics of the shaft-rate series (1×, 2×, 3×: run-out, looseness).
+/// Significance for "fault found": a series of n scored lines counts when its score reaches
+///   threshold_db(n) = kNoiseLineMeanDb + kDiagnosisSignificance · kNoiseLineSdDb / √n,
+/// i.e. 5 standard deviations of a noise series' mean (7.5 dB for n = 10, 10.7 dB for n = 3).
+/// Calibrated on white noise through the whole chain, not on measured records: the search
+/// (±2 %, two bands, four families) maximises over some hundreds of trials, and the largest
+/// significance of 50 Gaussian records (10 s at 12 kHz) is 4.2
+/// (tests/analysis/diagnosis_test.cpp holds ≥ 49 of 50 below 5).
+inline constexpr double kDiagnosisSignificance = 5.0;
+
+/// threshold_db(n) above; +inf for n = 0.
+double series_threshold_db(int scored_lines, double significance = kDiagnosisSignificance);
+
+/// (score − kNoiseLineMeanDb)·√n / kNoiseLineSdDb: standard deviations above a noise series.
+double series_significance(double score_db, int scored_lines);
+
+/// Harmonics of the shaft-rate series (1×, 2×, 3×: run-out, looseness). Shaft evidence passes
+/// on its series, or on the 1× line alone at the one-line threshold (run-out).
 inline constexpr int kShaftHarmonics = 3;
 
 struct DiagnosisOptions {
@@ -57,9 +73,9 @@ struct DiagnosisOptions {
   bool kurtogram = true;          ///< add the constrained fast kurtogram band as a candidate
   double speed_tolerance = 0.02;  ///< relative search window of every fundamental
   int max_harmonics = 10;         ///< N of each series (fewer when they do not fit)
-  double threshold_db = kDiagnosisThresholdDb;
-  std::size_t floor_half_width = 50;  ///< bins each side of the running-median floor
-  double minimum_periods = 10.0;      ///< fewer periods of a fundamental in the record: unresolved
+  double significance = kDiagnosisSignificance;  ///< see kDiagnosisSignificance
+  std::size_t floor_half_width = 50;             ///< bins each side of the running-median floor
+  double minimum_periods = 10.0;  ///< fewer periods of a fundamental in the record: unresolved
 };
 
 /// Evidence of one family.
@@ -69,6 +85,13 @@ struct FamilyEvidence {
   double nominal = 0.0;             ///< kinematic fundamental at the given speed [Hz]
   bool resolved = true;             ///< ≥ minimum_periods periods in the record
   signal::SeriesEvidence evidence;  ///< empty when unresolved
+  /// Score of the family's whole pattern [dB]: the mean clamped SNR of its scored harmonics
+  /// and sidebands together (= evidence.score_db for families without sidebands).
+  double score_db = 0.0;
+  int scored_lines = 0;       ///< harmonics scored + sidebands
+  double threshold_db = 0.0;  ///< series_threshold_db of its scored lines
+  double significance = 0.0;  ///< series_significance of its score
+  bool passes = false;        ///< resolved and significance ≥ the options' significance
 };
 
 struct BandChoice {
@@ -76,18 +99,21 @@ struct BandChoice {
   std::string source;              ///< "full band", "kurtogram", "user"
   double spectral_kurtosis = 0.0;  ///< kurtogram only
   double best_score_db = 0.0;      ///< of its best bearing family
+  double best_significance = 0.0;  ///< of the same
+  bool passes = false;             ///< that family passes
   signal::LineFamily best_family = signal::LineFamily::none;
 };
 
 struct Diagnosis {
   signal::LineFamily verdict = signal::LineFamily::none;  ///< none, outer, inner, element, cage
   std::string reason;                                     ///< one sentence
-  double threshold_db = 0.0;
-  std::vector<FamilyEvidence> families;  ///< outer, inner, element, cage: by score, best first
-  FamilyEvidence shaft;                  ///< shaft-rate evidence (run-out, looseness)
-  BandChoice band;                       ///< the band used
-  std::vector<BandChoice> candidates;    ///< every band tried
-  double shaft_hz = 0.0;                 ///< speed used after the search [Hz]
+  double significance = 0.0;                              ///< the options' significance threshold
+  std::vector<FamilyEvidence>
+      families;                        ///< outer, inner, element, cage: by significance, best first
+  FamilyEvidence shaft;                ///< shaft-rate evidence (run-out, looseness)
+  BandChoice band;                     ///< the band used
+  std::vector<BandChoice> candidates;  ///< every band tried
+  double shaft_hz = 0.0;               ///< speed used after the search [Hz]
   bool prewhitened = false;
   bool synchronous_removed = false;
   signal::Spectrum squared_envelope;          ///< SES of the band used (for figures)
@@ -102,9 +128,10 @@ std::string verdict_name(signal::LineFamily verdict);
 Diagnosis diagnose(std::span<const double> samples, double sample_rate,
                    const BearingAtSpeed& bearing, const DiagnosisOptions& options = {});
 
-/// JSON of docs/diagnosis.md: verdict, reason, threshold_db, families [{family, label,
-/// nominal, fundamental, resolved, score_db, sideband_db, lines [{harmonic, sideband, frequency,
-/// amplitude, snr_db, excluded}]}], shaft, band, candidates, shaft_hz, conditioning.
+/// JSON of docs/diagnosis.md: verdict, reason, significance, families [{family, label,
+/// nominal, fundamental, resolved, score_db, threshold_db, significance, sideband_db, lines
+/// [{harmonic, sideband, frequency, amplitude, snr_db, excluded}]}], shaft, band, candidates,
+/// shaft_hz, conditioning.
 nlohmann::json diagnosis_json(const Diagnosis& diagnosis);
 
 }  // namespace raceway::analysis

@@ -8,8 +8,8 @@
 //   floor = running median of P over ±floor_half_width bins (robust to the lines themselves);
 //   SNR_k = 10 log₁₀(max(P at the 3 bins nearest k·f) / floor) for harmonic k;
 //   score(f) = mean over k = 1 … N of clamp(SNR_k, 0, snr_cap_db) [dB], harmonics that sit on a
-//              comb to exclude (within exclusion_bins of n·excluded_spacing, the shaft
-//              harmonics) skipped;
+//              comb to exclude (within exclusion_bins of n·spacing for a spacing of
+//              excluded_spacings, e.g. the shaft harmonics) skipped, with their sidebands;
 // and f₀ is searched in f_nominal·[1 − tolerance, 1 + tolerance] on a grid of Δf/(2N) (so every
 // harmonic moves by at most half a bin per step); the best score is kept. Clamping at the cap
 // makes a clear series beat one very strong line; clamping at 0 keeps absent harmonics at "no
@@ -30,11 +30,12 @@ namespace raceway::signal {
 std::vector<double> running_median(std::span<const double> values, std::size_t half_width);
 
 struct SeriesSearch {
-  double nominal = 0.0;           ///< kinematic fundamental [Hz], > 0
-  double tolerance = 0.02;        ///< relative search half-width of the fundamental
-  int max_harmonics = 10;         ///< N ≤ this, and N·f ≤ max_frequency
-  double max_frequency = 0.0;     ///< highest harmonic considered [Hz]; 0 = the spectrum's end
-  double excluded_spacing = 0.0;  ///< comb to skip (the shaft rate) [Hz]; 0 = none
+  double nominal = 0.0;        ///< kinematic fundamental [Hz], > 0
+  double tolerance = 0.02;     ///< relative search half-width of the fundamental
+  int max_harmonics = 10;      ///< N ≤ this, and N·f ≤ max_frequency
+  double max_frequency = 0.0;  ///< highest harmonic considered [Hz]; 0 = the spectrum's end
+  /// Combs to skip (the shaft rate; the cage rate for the element) [Hz]; ≤ 0 entries ignored.
+  std::vector<double> excluded_spacings{};
   double exclusion_bins = 2.0;    ///< a harmonic this close (in bins) to n·spacing is skipped
   double sideband_spacing = 0.0;  ///< ±m·spacing around each harmonic [Hz]; 0 = no sidebands
   int sideband_orders = 1;        ///< m = 1 … sideband_orders
@@ -55,6 +56,7 @@ struct SeriesEvidence {
   double fundamental = 0.0;       ///< best f₀ of the search [Hz]
   double score_db = 0.0;          ///< mean clamped SNR of the scored harmonics [dB]
   double sideband_db = 0.0;       ///< mean clamped SNR of the sidebands [dB] (0 without)
+  int sidebands = 0;              ///< sideband lines scored
   int harmonics = 0;              ///< N used
   int scored = 0;                 ///< harmonics scored (N minus the excluded ones)
   std::vector<SeriesLine> lines;  ///< harmonics 1 … N, each followed by its sidebands
