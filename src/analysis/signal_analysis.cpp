@@ -111,13 +111,33 @@ PeakLabelling peak_labelling(const io::SampledSignal& input, SpectrumKind kind,
 
 std::vector<signal::Peak> labelled_peaks(const signal::Spectrum& spectrum,
                                          const signal::PeakOptions& options,
-                                         const PeakLabelling& labelling,
-                                         double relative_tolerance) {
+                                         const PeakLabelling& labelling, double relative_tolerance,
+                                         std::vector<signal::PresentSeries>* series) {
   auto peaks = signal::find_peaks(spectrum, options);
   std::vector<signal::NamedFrequency> named = labelling.natural;
   named.insert(named.end(), labelling.wave_passage.begin(), labelling.wave_passage.end());
-  signal::label_peaks(peaks, labelling.family_lines, named, relative_tolerance);
+  if (!labelling.bearing) {
+    signal::label_peaks(peaks, labelling.family_lines, named, relative_tolerance);
+    return peaks;
+  }
+  signal::PeakOptions wide = options;
+  wide.max_peaks = std::max<std::size_t>(options.max_peaks, 100);
+  const auto evidence = signal::find_peaks(spectrum, wide);
+  std::vector<signal::FamilyLine> fallback = labelling.family_lines;
+  const auto extra = signal::named_frequency_lines(named);
+  fallback.insert(fallback.end(), extra.begin(), extra.end());
+  auto present = signal::label_peaks_by_series(
+      peaks, evidence, labelling.frequencies, labelling.bearing->shaft_hz, fallback,
+      {.relative_tolerance = relative_tolerance, .resolution = spectrum.resolution});
+  if (series != nullptr) *series = std::move(present);
   return peaks;
+}
+
+nlohmann::json series_json(const signal::PresentSeries& series) {
+  return {{"family", signal::family_name(series.family)},
+          {"label", series.summary()},
+          {"fundamental", series.fundamental},
+          {"harmonics", series.harmonics}};
 }
 
 OrderAnalysis analyse_orders(const std::vector<double>& samples, double sample_rate,

@@ -386,7 +386,9 @@ void run(const Options& o) {
         parse_option_quantity(o.max_frequency, units::Dimension::frequency, "--max-frequency");
   }
   const auto labelling = analysis::peak_labelling(input, kind, bearing);
-  const auto peaks = analysis::labelled_peaks(spectrum, peak_options, labelling, o.tolerance);
+  std::vector<signal::PresentSeries> series;
+  const auto peaks =
+      analysis::labelled_peaks(spectrum, peak_options, labelling, o.tolerance, &series);
   std::vector<signal::NamedFrequency> named = labelling.natural;
   named.insert(named.end(), labelling.wave_passage.begin(), labelling.wave_passage.end());
   const auto by_name = [](const std::vector<signal::NamedFrequency>& list) {
@@ -412,6 +414,10 @@ void run(const Options& o) {
     j["resolution"] = spectrum.resolution;
     j["peaks"] = nlohmann::json::array();
     for (const auto& p : peaks) j["peaks"].push_back(analysis::peak_json(p));
+    if (bearing) {
+      j["series"] = nlohmann::json::array();
+      for (const auto& s : series) j["series"].push_back(analysis::series_json(s));
+    }
     print_json(j);
     return;
   }
@@ -430,6 +436,12 @@ void run(const Options& o) {
     std::string list;
     for (const auto& n : named) list += fmt::format(" {} = {:.6g} Hz", n.name, n.frequency);
     fmt::print("named frequencies from the run:{}\n", list);
+  }
+  if (!series.empty()) {
+    std::string list;
+    for (const auto& s : series)
+      list += fmt::format("  {} ({:.4f} Hz)", s.summary(), s.fundamental);
+    fmt::print("series:{}\n", list);
   }
   fmt::print("{:>14} {:>16}  {}\n", "frequency [Hz]", value_column, "label");
   for (const auto& p : peaks) {

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 namespace raceway::signal {
 
@@ -156,6 +158,196 @@ void label_peaks(std::vector<Peak>& peaks, const std::vector<FamilyLine>& family
   const auto extra = named_frequency_lines(named);
   lines.insert(lines.end(), extra.begin(), extra.end());
   label_peaks(peaks, lines, relative_tolerance);
+}
+
+std::string PresentSeries::summary() const {
+  if (harmonics.empty()) return base;
+  return fmt::format("{} x{}…{}", base, harmonics.front(), harmonics.back());
+}
+
+namespace series_label_detail {
+
+struct FamilyBase {
+  LineFamily family;
+  const char* base;
+  double frequency;
+};
+
+// Window of series membership around k·f₀_fit [Hz]: 1.5 bins. Once f₀ is fitted to the comb, its
+// lines sit at k·f₀ to within the peak interpolation (a fraction of a bin); slip smears a line
+// but leaves its centre there. Without a resolution, 0.1 % of the line.
+double membership_window(double f, const SeriesLabelOptions& o) {
+  return o.resolution > 0.0 ? 1.5 * o.resolution : 0.001 * f;
+}
+
+// The family's series among the evidence peaks, or nullopt when fewer than minimum_members.
+std::optional<PresentSeries> find_series(const FamilyBase& b, const std::vector<Peak>& evidence,
+                                         const SeriesLabelOptions& o) {
+  if (!(b.frequency > 0.0)) return std::nullopt;
+  // Orders that the tolerance cannot confuse with their neighbours: tol·k·f₀ < f₀/2.
+  const double k_max = 0.5 / std::max(o.relative_tolerance, 1e-6);
+  struct Candidate {
+    int k;
+    double estimate;  // f/k
+    double frequency;
+    double amplitude;
+  };
+  std::vector<Candidate> candidates;
+  for (const auto& p : evidence) {
+    const double k = std::round(p.frequency / b.frequency);
+    if (k < 1.0 || k > k_max) continue;
+    if (std::abs(p.frequency - k * b.frequency) > o.relative_tolerance * p.frequency) continue;
+    candidates.push_back({static_cast<int>(k), p.frequency / k, p.frequency, p.amplitude});
+  }
+  // The fundamental that the most distinct orders support (then the most amplitude).
+  std::optional<PresentSeries> best;
+  double best_amplitude = 0.0;
+  for (const auto& c : candidates) {
+    std::vector<int> orders;
+    double amplitude = 0.0;
+    double weighted = 0.0;
+    double weights = 0.0;
+    for (const auto& m : candidates) {
+      if (std::abs(m.frequency - m.k * c.estimate) > membership_window(m.frequency, o)) continue;
+      if (std::find(orders.begin(), orders.end(), m.k) == orders.end()) orders.push_back(m.k);
+      amplitude += m.amplitude;
+      weighted += m.estimate * m.amplitude * m.k;
+      weights += m.amplitude * m.k;
+    }
+    const std::size_t count = orders.size();
+    const std::size_t best_count = best ? best->harmonics.size() : 0;
+    if (count > best_count || (count == best_count && amplitude > best_amplitude)) {
+      std::sort(orders.begin(), orders.end());
+      best =
+          PresentSeries{b.family, b.base, weights > 0.0 ? weighted / weights : c.estimate, orders};
+      best_amplitude = amplitude;
+    }
+  }
+  if (!best || static_cast<int>(best->harmonics.size()) < o.minimum_members) return std::nullopt;
+  // A comb, not scattered coincidences: its members fill at least half of the orders up to the
+  // highest (a dense comb such as FTF meets some peak within the window at random).
+  if (2 * best->harmonics.size() < static_cast<std::size_t>(best->harmonics.back())) {
+    return std::nullopt;
+  }
+  return best;
+}
+
+// The evidence peaks that are members of `series` (within the window of k·f₀_fit).
+bool is_member(const Peak& p, const PresentSeries& series, const SeriesLabelOptions& o) {
+  const double k = std::round(p.frequency / series.fundamental);
+  return k >= 1.0 &&
+         std::abs(p.frequency - k * series.fundamental) <= membership_window(p.frequency, o);
+}
+
+std::string harmonic_name(int k, const std::string& base) {
+  return k == 1 ? base : fmt::format("{}x{}", k, base);
+}
+
+}  // namespace series_label_detail
+
+std::vector<PresentSeries> label_peaks_by_series(std::vector<Peak>& peaks,
+                                                 const std::vector<Peak>& evidence,
+                                                 const kinematics::DefectFrequencies& frequencies,
+                                                 double shaft_hz,
+                                                 const std::vector<FamilyLine>& fallback,
+                                                 const SeriesLabelOptions& o) {
+  using namespace series_label_detail;
+  const FamilyBase bases[] = {{LineFamily::outer, "BPFO", frequencies.bpfo},
+                              {LineFamily::inner, "BPFI", frequencies.bpfi},
+                              {LineFamily::element, "BSF", frequencies.bsf},
+                              {LineFamily::cage, "FTF", frequencies.ftf},
+                              {LineFamily::shaft, "f_shaft", shaft_hz}};
+  // Explaining away: the family with the most members (race and element families before the
+  // cage, the cage before the shaft) takes its peaks out of the evidence, then the next is
+  // sought among the rest (BPFO = Z·FTF: the cage comb holds every BPFO line; 16·BSF = 14·BPFO
+  // within 0.04 % on the rail bearing).
+  std::vector<PresentSeries> present;
+  std::vector<Peak> remaining = evidence;
+  std::vector<bool> taken(std::size(bases), false);
+  while (true) {
+    std::optional<PresentSeries> strongest;
+    std::size_t which = 0;
+    // Tiers: the race and element combs (sparse, the diagnostic statement), then the cage, then
+    // the shaft (dense combs that hold race lines by coincidence or by construction).
+    for (const int tier : {0, 1, 2}) {
+      for (std::size_t i = 0; i < std::size(bases); ++i) {
+        const int own = bases[i].family == LineFamily::cage    ? 1
+                        : bases[i].family == LineFamily::shaft ? 2
+                                                               : 0;
+        if (taken[i] || own != tier) continue;
+        auto series = find_series(bases[i], remaining, o);
+        if (series && (!strongest || series->harmonics.size() > strongest->harmonics.size())) {
+          strongest = std::move(series);
+          which = i;
+        }
+      }
+      if (strongest) break;
+    }
+    if (!strongest) break;
+    taken[which] = true;
+    std::erase_if(remaining, [&](const Peak& p) { return is_member(p, *strongest, o); });
+    present.push_back(std::move(*strongest));
+  }
+  // Bearing families first, then the shaft.
+  std::stable_partition(present.begin(), present.end(),
+                        [](const PresentSeries& s) { return s.family != LineFamily::shaft; });
+  const auto fitted = [&](LineFamily family, double nominal) {
+    for (const auto& s : present) {
+      if (s.family == family) return s.fundamental;
+    }
+    return nominal;
+  };
+  const double shaft = fitted(LineFamily::shaft, shaft_hz);
+  const double cage = fitted(LineFamily::cage, frequencies.ftf);
+
+  for (auto& peak : peaks) {
+    const double f = peak.frequency;
+    const double window = membership_window(f, o);
+    int best_rank = 4;
+    double best_distance = std::numeric_limits<double>::infinity();
+    std::string label;
+    LineFamily family = LineFamily::none;
+    const auto offer = [&](int rank, double line, std::string name, LineFamily line_family) {
+      const double distance = std::abs(f - line) / window;
+      if (!(distance <= 1.0)) return;
+      if (rank < best_rank || (rank == best_rank && distance < best_distance)) {
+        best_rank = rank;
+        best_distance = distance;
+        label = std::move(name);
+        family = line_family;
+      }
+    };
+    for (const auto& s : present) {
+      const auto k = static_cast<int>(std::lround(f / s.fundamental));
+      const int rank = s.family == LineFamily::shaft ? 2 : 0;
+      if (k >= 1) offer(rank, k * s.fundamental, harmonic_name(k, s.base), s.family);
+      // Sidebands of the modulated families.
+      const bool inner = s.family == LineFamily::inner;
+      const bool element = s.family == LineFamily::element;
+      if (!inner && !element) continue;
+      const double spacing = inner ? shaft : cage;
+      const std::string modulation = inner ? "f_shaft" : "FTF";
+      for (int m = 1; m <= o.sideband_orders; ++m) {
+        for (const int sign : {-1, 1}) {
+          const double centre = f - sign * m * spacing;
+          auto n = static_cast<int>(std::lround(centre / s.fundamental));
+          if (element && n % 2 != 0) continue;  // FTF sidebands sit around the 2·BSF harmonics
+          if (n < 1) continue;
+          const std::string side = (sign > 0 ? "+" : "-") + harmonic_name(m, modulation);
+          offer(1, n * s.fundamental + sign * m * spacing, harmonic_name(n, s.base) + side,
+                s.family);
+        }
+      }
+    }
+    if (best_rank == 4) {
+      const FamilyLine* line = labelling_line(f, fallback, o.relative_tolerance);
+      label = line != nullptr ? line->label : std::string();
+      family = line != nullptr ? line->family : LineFamily::none;
+    }
+    peak.label = std::move(label);
+    peak.family = family;
+  }
+  return present;
 }
 
 }  // namespace raceway::signal

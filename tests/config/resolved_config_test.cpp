@@ -18,6 +18,7 @@
 #include "raceway/core/error.hpp"
 #include "raceway/run/run_case.hpp"
 #include "support/scratch_directory.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::config {
 namespace {

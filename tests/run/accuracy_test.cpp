@@ -7,6 +7,7 @@
 
 #include "raceway/config/case_config.hpp"
 #include "raceway/run/run_case.hpp"
+#include "support/test_paths.hpp"
 
 namespace raceway::run {
 namespace {

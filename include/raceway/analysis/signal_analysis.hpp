@@ -96,11 +96,17 @@ struct PeakLabelling {
 PeakLabelling peak_labelling(const io::SampledSignal& input, SpectrumKind kind,
                              std::optional<BearingAtSpeed> bearing);
 
-/// Peaks of `spectrum`, strongest first, labelled within relative_tolerance: the fault families
-/// first, then the named frequencies (signal/peaks.hpp).
+/// Peaks of `spectrum`, strongest first, labelled within relative_tolerance: with a bearing by
+/// series membership (signal::label_peaks_by_series, its evidence the 100 strongest peaks of the
+/// same range), the fixed family lines and the named frequencies after (signal/peaks.hpp);
+/// without one, the named frequencies only. `series` receives the present combs when given.
 std::vector<signal::Peak> labelled_peaks(const signal::Spectrum& spectrum,
                                          const signal::PeakOptions& options,
-                                         const PeakLabelling& labelling, double relative_tolerance);
+                                         const PeakLabelling& labelling, double relative_tolerance,
+                                         std::vector<signal::PresentSeries>* series = nullptr);
+
+/// {"family", "label" ("BPFO x1…14"), "fundamental" [Hz], "harmonics" [k…]}.
+nlohmann::json series_json(const signal::PresentSeries& series);
 
 struct OrderAnalysis {
   signal::OrderSpectrum orders;

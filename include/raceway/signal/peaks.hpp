@@ -123,4 +123,42 @@ void label_peaks(std::vector<Peak>& peaks, const std::vector<FamilyLine>& lines,
 void label_peaks(std::vector<Peak>& peaks, const std::vector<FamilyLine>& family_lines,
                  const std::vector<NamedFrequency>& named, double relative_tolerance = 0.01);
 
+/// A fault family's comb found among the peaks (series membership, label_peaks_by_series).
+struct PresentSeries {
+  LineFamily family = LineFamily::none;
+  std::string base;            ///< "BPFO", "BPFI", "BSF", "FTF", "f_shaft"
+  double fundamental = 0.0;    ///< fitted to the members [Hz]
+  std::vector<int> harmonics;  ///< member orders k, ascending
+  /// "BPFO x1…14" (the orders from the lowest to the highest member).
+  std::string summary() const;
+};
+
+struct SeriesLabelOptions {
+  double relative_tolerance = 0.01;  ///< of a fundamental (slip); lines k·f₀ searched within
+  double resolution = 0.0;  ///< spectrum bin [Hz]: membership window 1.5 bins (0: 0.1 % of f)
+  int minimum_members = 3;  ///< distinct harmonics for a series to be present
+  int sideband_orders = 2;  ///< m = 1, 2: the load zone modulates an inner race at several orders
+};
+
+/// Label `peaks` by series membership (issue 13): for every family (outer BPFO, inner BPFI,
+/// element BSF, cage FTF, shaft) its fundamental is fitted to the peaks of `evidence` (a longer
+/// list of the same spectrum's peaks) that lie within the relative tolerance of one of its
+/// harmonics k·f₀ (any k below the top of the list, as long as the tolerance cannot confuse k with
+/// k ± 1); the family is present when ≥ minimum_members distinct harmonics lie within the window
+/// max(1 bin, 0.2 % f) of k·f₀_fit. A peak then takes, in this order:
+///   1. the plain harmonic of a present race, element or cage family (nearest in windows);
+///   2. a sideband of a present family (k·BPFI ± m·f_shaft, k·BSF ± m·FTF for even k);
+///   3. a harmonic of a present shaft series (the shaft rate is measured: same window);
+///   4. the nearest of `fallback` within the relative tolerance (the fixed n ≤ 5 family lines and
+///      the named frequencies, label_peaks above).
+/// So the comb of a race fault is labelled up to its highest line, a plain harmonic wins over a
+/// sideband of another family, and high shaft harmonics do not swallow every line. Returns the
+/// present series (bearing families first, then the shaft).
+std::vector<PresentSeries> label_peaks_by_series(std::vector<Peak>& peaks,
+                                                 const std::vector<Peak>& evidence,
+                                                 const kinematics::DefectFrequencies& frequencies,
+                                                 double shaft_hz,
+                                                 const std::vector<FamilyLine>& fallback,
+                                                 const SeriesLabelOptions& options = {});
+
 }  // namespace raceway::signal
