@@ -215,6 +215,40 @@ def draw_envelope(fig_data, args):
     return fig
 
 
+def draw_diagnosis(fig_data, args):
+    fig, (ax,) = new_figure(args)
+    f = np.asarray(fig_data["spectrum"]["f"])
+    a = np.asarray(fig_data["spectrum"]["a"])
+    ax.plot(f, a, lw=0.8, color="tab:blue", label=f"squared envelope of {fig_data['signal']}")
+    ax.set_xlim(0, fig_data["max_frequency"])
+    ax.set_ylim(0, (a.max() if a.size else 1) * 1.25 or 1)
+    label = fig_data["family_label"]
+    first_h = first_s = True
+    for c in fig_data["cursors"]:
+        if c["frequency"] > fig_data["max_frequency"]:
+            continue
+        if c["sideband"] == 0:
+            ax.axvline(c["frequency"], color="tab:red", lw=0.8, alpha=0.7,
+                       label=f"{label} harmonics" if first_h else None)
+            first_h = False
+        else:
+            ax.axvline(c["frequency"], color="tab:orange", lw=0.6, ls="--", alpha=0.7,
+                       label="sidebands" if first_s else None)
+            first_s = False
+    band = fig_data["band"]
+    ax.set_title(
+        f"verdict {fig_data['verdict']}: {label} {num(fig_data['score_db'], '.1f')} dB, "
+        f"{num(fig_data['significance'], '.1f')} sigma; band {band['low']:.0f}\u2013"
+        f"{band['high']:.0f} Hz ({band['source']}, pre-whitened)",
+        fontsize="small",
+    )
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel("squared envelope amplitude (pre-whitened)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper right", fontsize="x-small", ncol=2)
+    return fig
+
+
 def draw_orbit(fig_data, args):
     fig, (ax,) = new_figure(args)
     x, y = fig_data["x"], fig_data["y"]
@@ -341,6 +375,7 @@ DRAW = {
     "time": draw_time,
     "spectrum": draw_spectrum,
     "envelope": draw_envelope,
+    "diagnosis": draw_diagnosis,
     "orbit": draw_orbit,
     "loads": draw_loads,
     "histogram": draw_histogram,

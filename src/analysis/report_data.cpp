@@ -9,6 +9,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "raceway/analysis/diagnosis.hpp"
 #include "raceway/analysis/fault_families.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/kinematics/frequencies.hpp"
@@ -390,6 +391,49 @@ std::optional<json> envelope_figure(const ReportRecord& record, const ReportLabe
   return figure;
 }
 
+std::optional<json> diagnosis_figure(const ReportRecord& record, const ReportLabels& labels) {
+  if (!labels.labelling || record.samples < 512) return std::nullopt;
+  Diagnosis d;
+  try {
+    d = diagnose(record.signal, record.sample_rate,
+                 {labels.labelling->bearing, labels.labelling->shaft_hz});
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;  // too short or too slow a record for a diagnosis
+  }
+  const io::Channel& signal_info = record.data.channels[record.signal_channel];
+  const FamilyEvidence& best = d.families.front();
+  // The winning (else the most significant) family's harmonics and sidebands as cursors, the
+  // spectrum up to one harmonic past its last.
+  json cursors = json::array();
+  double shown = std::min(d.band.band.width(), 0.5 * record.sample_rate);
+  if (best.resolved && !best.evidence.lines.empty()) {
+    shown = std::min(shown, (best.evidence.harmonics + 1) * best.evidence.fundamental);
+    for (const auto& l : best.evidence.lines) {
+      cursors.push_back({{"frequency", l.frequency},
+                         {"harmonic", l.harmonic},
+                         {"sideband", l.sideband},
+                         {"snr_db", l.snr_db}});
+    }
+  }
+  return json{
+      {"id", "diagnosis"},
+      {"type", "diagnosis"},
+      {"title", "Diagnosis of " + signal_info.name},
+      {"signal", signal_info.name},
+      {"unit", signal_info.unit},
+      {"verdict", verdict_name(d.verdict)},
+      {"reason", d.reason},
+      {"family", std::string(signal::family_name(best.family))},
+      {"family_label", best.label},
+      {"score_db", best.score_db},
+      {"significance", best.significance},
+      {"band", {{"low", d.band.band.low}, {"high", d.band.band.high}, {"source", d.band.source}}},
+      {"resolution", d.squared_envelope.resolution},
+      {"spectrum", decimate_spectrum(d.squared_envelope, 0.0, shown)},
+      {"max_frequency", shown},
+      {"cursors", cursors}};
+}
+
 std::optional<json> orbit_figure(const ReportRecord& record) {
   const io::ResultsData& data = record.data;
   const std::string& body = record.body;
@@ -545,8 +589,8 @@ json results_report_data(const std::string& path, const ReportDataOptions& optio
   json figures = json::array();
   figures.push_back(time_figure(record));
   figures.push_back(spectrum_figure(record, labels));
-  for (auto figure :
-       {envelope_figure(record, labels), orbit_figure(record), bearing_loads_figure(record)}) {
+  for (auto figure : {envelope_figure(record, labels), diagnosis_figure(record, labels),
+                      orbit_figure(record), bearing_loads_figure(record)}) {
     if (figure) figures.push_back(std::move(*figure));
   }
   figures.push_back(histogram_figure(record));

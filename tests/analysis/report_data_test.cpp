@@ -9,8 +9,8 @@
 #include <limits>
 #include <numbers>
 
-#include "raceway/core/error.hpp"
 #include "raceway/config/catalogue.hpp"
+#include "raceway/core/error.hpp"
 #include "support/constants.hpp"
 
 namespace raceway::analysis {
@@ -160,6 +160,31 @@ TEST(ReportSections, EnvelopeNeedsAKurtogram) {
   const auto short_data = synthetic_run(400);
   const auto short_record = report_record(short_data, {});
   EXPECT_FALSE(envelope_figure(short_record, report_labels(short_record)));
+}
+
+// Diagnosis: the SES and cursors of the most significant family, the verdict; none without
+// labels or below 512 samples.
+TEST(ReportSections, DiagnosisFigureHasTheFamilyCursors) {
+  const auto data = synthetic_run();
+  const auto record = report_record(data, {});
+  const auto labels = report_labels(record);
+  const auto figure = diagnosis_figure(record, labels);
+  ASSERT_TRUE(figure);
+  const std::string verdict = (*figure)["verdict"];
+  EXPECT_TRUE(verdict == "none" || verdict == "outer" || verdict == "inner" ||
+              verdict == "element" || verdict == "cage")
+      << verdict;
+  ASSERT_FALSE((*figure)["cursors"].empty());
+  EXPECT_EQ((*figure)["cursors"][0]["harmonic"], 1);
+  EXPECT_LE((*figure)["spectrum"]["f"].back().get<double>(),
+            (*figure)["max_frequency"].get<double>() + 1e-9);
+  const auto short_data = synthetic_run(400);
+  const auto short_record = report_record(short_data, {});
+  EXPECT_FALSE(diagnosis_figure(short_record, report_labels(short_record)));
+  auto unlabelled = synthetic_run();
+  unlabelled.text_attributes.erase("config_text");
+  const auto unlabelled_record = report_record(unlabelled, {});
+  EXPECT_FALSE(diagnosis_figure(unlabelled_record, report_labels(unlabelled_record)));
 }
 
 // Without a spinning bearing the figures carry the reason instead of labels.

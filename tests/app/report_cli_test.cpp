@@ -93,7 +93,7 @@ void expect_no_leftovers(const std::string& parent) {
   }
 }
 
-const std::vector<std::string> kRunFigures = {"time",  "spectrum",      "envelope",
+const std::vector<std::string> kRunFigures = {"time",  "spectrum",      "envelope", "diagnosis",
                                               "orbit", "bearing_loads", "histogram"};
 
 // 0.1 s of examples/thesis_2dof.toml (5000 rpm, 20 kHz): 2001 samples.

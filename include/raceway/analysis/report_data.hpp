@@ -73,6 +73,12 @@ nlohmann::json spectrum_figure(const ReportRecord& record, const ReportLabels& l
 std::optional<nlohmann::json> envelope_figure(const ReportRecord& record,
                                               const ReportLabels& labels);
 
+/// "diagnosis": the squared envelope spectrum `raceway diagnose` read (analysis/diagnosis.hpp)
+/// with the winning family's harmonic and sideband cursors, the verdict and why; nullopt
+/// without labels or below 512 samples.
+std::optional<nlohmann::json> diagnosis_figure(const ReportRecord& record,
+                                               const ReportLabels& labels);
+
 /// "orbit" (y against x of the body) or "phase_plane" (velocity against displacement of its
 /// first translation); nullopt without a body.
 std::optional<nlohmann::json> orbit_figure(const ReportRecord& record);
