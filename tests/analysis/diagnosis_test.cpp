@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 
 #include "raceway/config/catalogue.hpp"
@@ -144,17 +144,18 @@ TEST(Diagnosis, ShortRecordLeavesCageUnresolved) {
   EXPECT_TRUE(diagnosis_json(d)["families"].back()["score_db"].is_null());
 }
 
-// Budget: a 10 s record at 12 kHz in < 0.5 s (optimised builds only; sanitizers are slower).
+// Budget: a 10 s record at 12 kHz in < 0.5 s of CPU (optimised builds only; sanitizers are
+// slower).
 TEST(Diagnosis, TenSecondRecordWithinBudget) {
 #if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
   const auto x = test::white_noise(120000, 9);
-  // The best of 3 (the machine is shared: the minimum is the cost of the computation).
+  // CPU time of this process (the machine is shared: wall time measures the other jobs too),
+  // the best of 3.
   double seconds = 1e9;
   for (int run = 0; run < 3; ++run) {
-    const auto start = std::chrono::steady_clock::now();
+    const std::clock_t start = std::clock();
     (void)diagnose(x, 12000.0, bearing_6205());
-    seconds = std::min(
-        seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    seconds = std::min(seconds, static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC);
   }
   EXPECT_LT(seconds, 0.5);
 #else
