@@ -333,7 +333,9 @@ std::vector<PresentSeries> label_peaks_by_series(std::vector<Peak>& peaks,
           auto n = static_cast<int>(std::lround(centre / s.fundamental));
           if (element && n % 2 != 0) continue;  // FTF sidebands sit around the 2·BSF harmonics
           if (n < 1) continue;
-          const std::string side = (sign > 0 ? "+" : "-") + harmonic_name(m, modulation);
+          // Built by append: GCC 12's -Wrestrict misfires on const char* + std::string.
+          std::string side(1, sign > 0 ? '+' : '-');
+          side.append(harmonic_name(m, modulation));
           offer(1, n * s.fundamental + sign * m * spacing, harmonic_name(n, s.base) + side,
                 s.family);
         }

@@ -61,7 +61,8 @@ TEST(CwruDiagnosis, RaceFaultsAndHealthyRecord) {
 
 // X105 (inner race 0.007 in, 1797 rpm): the BPFI series is found within 0.5 % of the kinematic
 // 5.4152 f_shaft (the elements slip: the measured line is 0.3 % low, docs/analysis.md), with its
-// first harmonic > 20 dB above the floor and the ±f_shaft sidebands above the threshold of their own count.
+// first harmonic > 20 dB above the floor and the ±f_shaft sidebands above the threshold of their
+// own count.
 TEST(CwruDiagnosis, InnerRaceSeriesAndSidebands) {
   const std::string dir = cwru_diagnosis_directory();
   if (dir.empty()) {
