@@ -312,6 +312,10 @@ OutputType parse_output_type(const std::string& s) {
       {"rms", OutputType::rms},
       {"peak_to_peak", OutputType::peak_to_peak},
       {"max", OutputType::max},
+      {"min", OutputType::min},
+      {"skewness", OutputType::skewness},
+      {"kurtosis", OutputType::kurtosis},
+      {"share_beyond_3_sigma", OutputType::share_beyond_3_sigma},
       {"amplitude", OutputType::amplitude},
       {"max_element_load", OutputType::max_element_load},
       {"max_pressure", OutputType::max_pressure}};
@@ -355,6 +359,10 @@ const char* output_type_name(OutputType type) {
     case OutputType::rms: return "rms";
     case OutputType::peak_to_peak: return "peak_to_peak";
     case OutputType::max: return "max";
+    case OutputType::min: return "min";
+    case OutputType::skewness: return "skewness";
+    case OutputType::kurtosis: return "kurtosis";
+    case OutputType::share_beyond_3_sigma: return "share_beyond_3_sigma";
     case OutputType::amplitude: return "amplitude";
     case OutputType::max_element_load: return "max_element_load";
     case OutputType::max_pressure: return "max_pressure";
@@ -694,15 +702,20 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
   std::set<std::string> output_names;
   for (TableReader& r : sweep.table_list("output")) {
     OutputSpec out;
-    const std::string type = r.choice(
-        "type", {"rms", "peak_to_peak", "max", "amplitude", "max_element_load", "max_pressure"});
+    const std::string type =
+        r.choice("type", {"rms", "peak_to_peak", "max", "min", "skewness", "kurtosis",
+                          "share_beyond_3_sigma", "amplitude", "max_element_load", "max_pressure"});
     out.type = parse_output_type(type);
-    const bool uses_signal = out.type == OutputType::rms || out.type == OutputType::peak_to_peak ||
-                             out.type == OutputType::max || out.type == OutputType::amplitude;
+    const bool uses_signal =
+        out.type != OutputType::max_element_load && out.type != OutputType::max_pressure;
+    // Shape statistics are ratios: no unit (the results files write "" for a plain number).
+    const bool dimensionless = out.type == OutputType::skewness ||
+                               out.type == OutputType::kurtosis ||
+                               out.type == OutputType::share_beyond_3_sigma;
     if (uses_signal) {
       out.signal = r.string("signal");
       check_signal(r, "signal", out.signal);
-      out.unit = channel_unit(out.signal);
+      out.unit = dimensionless ? "" : channel_unit(out.signal);
     }
     out.skip = r.quantity_or("skip", units::Dimension::time, 0.0);
     if (out.skip < 0.0 || out.skip >= duration) {
@@ -758,6 +771,19 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
         out.description = "peak-to-peak (max - min) of " + out.signal;
         break;
       case OutputType::max: out.description = "maximum of " + out.signal; break;
+      case OutputType::min: out.description = "minimum of " + out.signal; break;
+      case OutputType::skewness:
+        out.description = "skewness <(x - mean)^3>/sigma^3 of " + out.signal;
+        break;
+      case OutputType::kurtosis:
+        out.description = "kurtosis <(x - mean)^4>/sigma^4 (3 for a Gaussian) of " + out.signal;
+        break;
+      case OutputType::share_beyond_3_sigma:
+        out.description =
+            "fraction of samples with |x - mean| > 3 sigma (0.0027 for a "
+            "Gaussian) of " +
+            out.signal;
+        break;
       case OutputType::amplitude:
         out.description = fmt::format(
             "{} amplitude of {} at {}{}", out.envelope ? "envelope spectrum" : "flat-top spectrum",

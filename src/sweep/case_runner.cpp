@@ -17,6 +17,7 @@
 #include "raceway/signal/envelope.hpp"
 #include "raceway/signal/noise.hpp"
 #include "raceway/signal/spectrum.hpp"
+#include "raceway/signal/statistics.hpp"
 
 namespace raceway::sweep {
 namespace {
@@ -273,6 +274,18 @@ CaseResult run_case(const config::SweepPlan& plan, std::size_t index) {
         case config::OutputType::max:
         case config::OutputType::max_element_load:
           outputs[k] = *std::max_element(x.begin(), x.end());
+          break;
+        case config::OutputType::min: outputs[k] = *std::min_element(x.begin(), x.end()); break;
+        // The statistics of `raceway analyze --stats` (population moments about the mean, the
+        // 3σ share of the sample σ), one implementation for both.
+        case config::OutputType::skewness:
+          outputs[k] = signal::compute_statistics(x).skewness;
+          break;
+        case config::OutputType::kurtosis:
+          outputs[k] = signal::compute_statistics(x).kurtosis;
+          break;
+        case config::OutputType::share_beyond_3_sigma:
+          outputs[k] = signal::compute_statistics(x).share_beyond_3_sigma;
           break;
         case config::OutputType::max_pressure: {
           const std::span<const double> outer(columns[output_columns[k][1]].data() + first,

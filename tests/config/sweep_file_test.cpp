@@ -310,6 +310,13 @@ TEST(SweepFile, BadSweepFilesNameTheFileAndKey) {
        "sweep.output[0].frequency", "fault family"},
       {speed_axis + "[[sweep.output]]\ntype = \"max_pressure\"\nbearing = \"middle\"\n",
        "sweep.output[0].bearing", "front, rear"},
+      {speed_axis + "[[sweep.output]]\ntype = \"kurtosis\"\nsignal = \"shaft.q\"\n",
+       "sweep.output[0].signal", "no such signal"},
+      {speed_axis + "[[sweep.output]]\ntype = \"kurtosys\"\nsignal = \"shaft.x\"\n",
+       "sweep.output[0].type", "share_beyond_3_sigma"},
+      {speed_axis + "[[sweep.output]]\ntype = \"min\"\nsignal = \"shaft.x\"\nbearing = "
+                    "\"front\"\n",
+       "sweep.output[0].bearing", "not used"},
   };
   for (std::size_t k = 0; k < cases.size(); ++k) {
     if (k == 1) {

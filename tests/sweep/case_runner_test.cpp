@@ -7,14 +7,17 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <limits>
 
 #include "raceway/config/case_config.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/core/units.hpp"
 #include "raceway/kinematics/frequencies.hpp"
+#include "raceway/signal/statistics.hpp"
 #include "raceway/sweep/sweep_plan.hpp"
 #include "support/same_bits.hpp"
+#include "support/scratch_directory.hpp"
 #include "support/test_paths.hpp"
 
 namespace raceway::test {
@@ -172,6 +175,110 @@ signal = "shaft.z"
   EXPECT_FALSE(runaway.ok);
   EXPECT_TRUE(std::isnan(runaway.outputs[0]));
   EXPECT_NE(runaway.message.find("runaway"), std::string::npos) << runaway.message;
+}
+
+// Shape statistics (issue 14 item 6): a base body on a shaker and one light rigid body on a
+// spring to it (the simulation is trivial; the outputs read the prescribed base acceleration,
+// whose law is exact). `excitation` is the [excitation] table.
+std::string statistics_shaker_case(const std::string& excitation) {
+  return R"([simulation]
+duration = "0.5 s"
+sample_rate = "20 kHz"
+[[body]]
+name = "table"
+type = "base"
+[[body]]
+name = "mass"
+dofs = ["z"]
+mass = "1 kg"
+[[connector]]
+type = "spring_damper"
+between = ["mass", "table"]
+dofs = ["z"]
+stiffness = "1e6 N/m"
+damping = "100 N*s/m"
+[excitation]
+direction = "z"
+)" + excitation;
+}
+
+std::string statistics_sweep(const std::string& base, const std::string& duration) {
+  return "[sweep]\nbase = \"" + base + "\"\n" + R"([[sweep.axis]]
+key = "simulation.duration"
+values = [")" +
+         duration +
+         R"("]
+[[sweep.output]]
+type = "min"
+signal = "table.acceleration.z"
+[[sweep.output]]
+type = "skewness"
+signal = "table.acceleration.z"
+[[sweep.output]]
+type = "kurtosis"
+signal = "table.acceleration.z"
+[[sweep.output]]
+type = "share_beyond_3_sigma"
+signal = "table.acceleration.z"
+[sweep.record]
+signals = ["table.acceleration.z"]
+)";
+}
+
+TEST(SweepCase, SineStatisticsAreTheClosedFormValues) {
+  // a = A sin(2π f t), f = 100 Hz, A = 1 g, steady from t = 0 (fade_in = 0); 0.5 s = 50 whole
+  // periods of 200 samples (the last sample, t = 0.5 s, repeats the phase of t = 0: a 1/10001
+  // weight error). Closed forms over whole periods: min −A (sampled exactly at 3/4 period),
+  // skewness 0, kurtosis ⟨sin⁴⟩/⟨sin²⟩² = (3/8)/(1/4) = 1.5, 3σ share 0 (|a| ≤ √2 σ).
+  const ScratchDirectory dir;
+  const std::string base = dir.file("sine.toml");
+  {
+    std::ofstream(base) << statistics_shaker_case(
+        "type = \"sine\"\nfrequency = \"100 Hz\"\namplitude = \"1 g\"\nfade_in = 0\n");
+  }
+  const auto plan = read_plan(statistics_sweep(base, "0.5 s"));
+  ASSERT_EQ(plan.outputs[0].name, "table.acceleration.z.min");
+  EXPECT_EQ(plan.outputs[0].unit, "m/s^2");
+  EXPECT_EQ(plan.outputs[2].unit, "");
+  const sweep::CaseResult r = sweep::run_case(plan, 0);
+  ASSERT_TRUE(r.ok) << r.message;
+  const double a = 9.80665;
+  EXPECT_NEAR(r.outputs[0], -a, 1e-12 * a);
+  EXPECT_NEAR(r.outputs[1], 0.0, 1e-3);  // the one repeated sample (sin 0 = 0 there) and rounding
+  EXPECT_NEAR(r.outputs[2], 1.5, 1e-3);  // 1/10001 of a weight: ≤ 2e-4 off
+  EXPECT_EQ(r.outputs[3], 0.0);
+  // The same numbers as `raceway analyze --stats` on that record, bit for bit (one code).
+  const signal::SignalStatistics s = signal::compute_statistics(r.signals[0]);
+  EXPECT_TRUE(same_bits(r.outputs[0], s.minimum));
+  EXPECT_TRUE(same_bits(r.outputs[1], s.skewness));
+  EXPECT_TRUE(same_bits(r.outputs[2], s.kurtosis));
+  EXPECT_TRUE(same_bits(r.outputs[3], s.share_beyond_3_sigma));
+}
+
+TEST(SweepCase, GaussianRandomStatisticsAreTheNormalValues) {
+  // Random base acceleration, flat 200–2000 Hz, 2 s at 20 kHz: a Gaussian process (random-phase
+  // multisine frames, docs/excitation.md). Normal values: skewness 0, kurtosis 3, 3σ share
+  // 2·(1 − Φ(3)) = 0.00270. The tolerances are 3 standard errors of the estimators for
+  // N_eff ≈ 2·B·T = 7200 independent samples (B = 1800 Hz): √(6/N) = 0.029 → ±0.09,
+  // √(24/N) = 0.058 → ±0.18, √(p(1 − p)/N) = 6.1e-4 → ±0.0018. Fixed seed: deterministic.
+  const ScratchDirectory dir;
+  const std::string base = dir.file("random.toml");
+  {
+    std::ofstream(base) << statistics_shaker_case(
+        "type = \"random\"\npsd_frequency = [200, 2000]\npsd = [\"0.01 g^2/Hz\", \"0.01 "
+        "g^2/Hz\"]\nseed = 5\nfade_in = 0\n");
+  }
+  const auto plan = read_plan(statistics_sweep(base, "2 s"));
+  const sweep::CaseResult r = sweep::run_case(plan, 0);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_NEAR(r.outputs[1], 0.0, 0.09);
+  EXPECT_NEAR(r.outputs[2], 3.0, 0.18);
+  EXPECT_NEAR(r.outputs[3], 0.0027, 0.0018);
+  // A Gaussian's minimum is a few σ below the mean (σ = √(0.01·1800) g = 4.24 g): between
+  // −6σ and −3σ for 7200 independent samples.
+  const double sigma = std::sqrt(0.01 * 1800.0) * 9.80665;
+  EXPECT_LT(r.outputs[0], -3.0 * sigma);
+  EXPECT_GT(r.outputs[0], -6.0 * sigma);
 }
 
 TEST(SweepCase, EncodingIsLosslessAndDetectsTornLines) {

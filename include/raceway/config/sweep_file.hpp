@@ -55,7 +55,18 @@ struct LabelColumn {
   std::vector<std::string> values;  ///< [cases]
 };
 
-enum class OutputType { rms, peak_to_peak, max, amplitude, max_element_load, max_pressure };
+enum class OutputType {
+  rms,
+  peak_to_peak,
+  max,
+  min,
+  skewness,              ///< ⟨(x − μ)³⟩/σ³ (signal::compute_statistics)
+  kurtosis,              ///< ⟨(x − μ)⁴⟩/σ⁴, 3 for a Gaussian, 1.5 for a sine
+  share_beyond_3_sigma,  ///< fraction of samples with |x − μ| > 3σ (0.0027 for a Gaussian)
+  amplitude,
+  max_element_load,
+  max_pressure
+};
 
 /// Spelling in the sweep file: "rms", "peak_to_peak", ...
 const char* output_type_name(OutputType type);
@@ -68,7 +79,7 @@ enum class Family { none, shaft, cage, outer, inner, element, ball_spin };
 struct OutputSpec {
   std::string name;  ///< dataset name under /outputs
   OutputType type = OutputType::rms;
-  std::string signal;  ///< recorded channel (rms, peak_to_peak, max, amplitude)
+  std::string signal;  ///< recorded channel (every type but max_element_load, max_pressure)
   double skip = 0.0;   ///< leading transient not used [s]
   // amplitude only
   Family family = Family::none;  ///< frequency = multiple × family line...
