@@ -336,6 +336,50 @@ void read_bearing_connector(TableReader& t, const BodyIndex& bodies, model::Syst
   system.bearings.push_back(std::move(c));
 }
 
+// Coulomb friction in parallel with a spring (model::FrictionLaw): friction_force F_c > 0 turns
+// it on; friction_law "dahl" (default, friction_stiffness σ) or "tanh" (friction_velocity v_s).
+void read_spring_friction(TableReader& t, model::SpringDamper& s, const std::vector<int>& dofs) {
+  const double coulomb = optional_non_negative(t, "friction_force", Dimension::force);
+  if (coulomb == 0.0) {
+    for (const char* key : {"friction_law", "friction_stiffness", "friction_velocity"}) {
+      if (t.has(key)) {
+        t.fail(key, "friction settings without a friction force",
+               "friction_force = a force > 0 (the Coulomb force F_c), or leave this key out");
+      }
+    }
+    return;
+  }
+  const std::string law = t.optional_choice("friction_law", {"dahl", "tanh"}).value_or("dahl");
+  if (law == "dahl") {
+    s.friction_law = model::FrictionLaw::dahl;
+    if (!t.has("friction_stiffness")) {
+      t.fail("friction_law", "Dahl friction needs friction_stiffness",
+             "friction_stiffness = the bristle stiffness σ > 0, the slope of the friction force "
+             "at a reversal; F_c/σ is the presliding displacement, a few µm for metal contacts "
+             "(Armstrong-Hélouvry, Dupont & Canudas de Wit, Automatica 30 (1994) 1083), e.g. "
+             "friction_force / \"2 um\"");
+    }
+    s.friction_stiffness = positive(t, "friction_stiffness", Dimension::stiffness);
+    if (t.has("friction_velocity")) {
+      t.fail("friction_velocity", "not used by Dahl friction",
+             "friction_velocity only with friction_law = \"tanh\"");
+    }
+  } else {
+    s.friction_law = model::FrictionLaw::tanh;
+    if (!t.has("friction_velocity")) {
+      t.fail("friction_law", "tanh friction needs friction_velocity",
+             "friction_velocity = the regularisation velocity v_s > 0 (f = F_c tanh(v/v_s)), "
+             "at most 1 % of the peak sliding velocity for a loop within 5 % of Coulomb's");
+    }
+    s.friction_velocity = positive(t, "friction_velocity", Dimension::velocity);
+    if (t.has("friction_stiffness")) {
+      t.fail("friction_stiffness", "not used by tanh friction",
+             "friction_stiffness only with friction_law = \"dahl\" (the default)");
+    }
+  }
+  for (int dof : dofs) s.friction_force[dof] = coulomb;
+}
+
 void read_spring_connector(TableReader& t, const BodyIndex& bodies, model::System& system,
                            bool preload_spring) {
   model::SpringDamper s;
@@ -350,13 +394,17 @@ void read_spring_connector(TableReader& t, const BodyIndex& bodies, model::Syste
     s.preload_force[2] = positive(t, "preload", Dimension::force);
     s.damping[2] = optional_non_negative(t, "damping", Dimension::damping);
     s.one_way = true;
+    read_spring_friction(t, s, {2});
   } else {
     const std::vector<int> dofs = read_dofs(t, "dofs", true);
     const double k = optional_non_negative(t, "stiffness", Dimension::stiffness);
     const double c = optional_non_negative(t, "damping", Dimension::damping);
     const double p = t.quantity_or("preload", Dimension::force, 0.0);
-    if (k == 0.0 && c == 0.0 && p == 0.0) {
-      t.fail("stiffness", "a spring_damper with no stiffness, damping or preload does nothing",
+    read_spring_friction(t, s, dofs);
+    const bool friction = s.friction_law != model::FrictionLaw::none;
+    if (k == 0.0 && c == 0.0 && p == 0.0 && !friction) {
+      t.fail("stiffness",
+             "a spring_damper with no stiffness, damping, preload or friction does nothing",
              "stiffness and/or damping > 0");
     }
     for (int dof : dofs) {
@@ -845,18 +893,33 @@ toml::table spring_table(const model::System& s, const model::SpringDamper& sp) 
                 {"name", sp.name},
                 {"between", toml::array{body_name(sp.body_a), body_name(sp.body_b)}},
                 {"positions", toml::array{sp.position_a, sp.position_b}}};
+  // Friction keys only when it has friction (the reader refuses them without a friction force).
+  auto insert_friction = [&](int dof) {
+    if (sp.friction_law == model::FrictionLaw::none || dof < 0) return;
+    t.insert("friction_force", sp.friction_force[dof]);
+    if (sp.friction_law == model::FrictionLaw::dahl) {
+      t.insert("friction_law", "dahl");
+      t.insert("friction_stiffness", sp.friction_stiffness);
+    } else {
+      t.insert("friction_law", "tanh");
+      t.insert("friction_velocity", sp.friction_velocity);
+    }
+  };
   if (sp.one_way) {
     t.insert("stiffness", sp.stiffness[2]);
     t.insert("preload", sp.preload_force[2]);
     t.insert("damping", sp.damping[2]);
+    insert_friction(2);
     return t;
   }
-  // A spring_damper has one stiffness, damping and preload for all of its DOFs (those where any
-  // of the three is non-zero: the reader refuses a spring with all three zero).
+  // A spring_damper has one stiffness, damping, preload and friction force for all of its DOFs
+  // (those where any of the four is non-zero: the reader refuses a spring with all four zero).
   toml::array dofs;
   int first = -1;
   for (int k = 0; k < model::kDofCount; ++k) {
-    if (sp.stiffness[k] == 0.0 && sp.damping[k] == 0.0 && sp.preload_force[k] == 0.0) continue;
+    if (sp.stiffness[k] == 0.0 && sp.damping[k] == 0.0 && sp.preload_force[k] == 0.0 &&
+        sp.friction_force[k] == 0.0)
+      continue;
     if (first < 0) first = k;
     dofs.push_back(model::kDofNames[k]);
   }
@@ -865,6 +928,7 @@ toml::table spring_table(const model::System& s, const model::SpringDamper& sp) 
     t.insert("stiffness", sp.stiffness[first]);
     t.insert("damping", sp.damping[first]);
     t.insert("preload", sp.preload_force[first]);
+    insert_friction(first);
   }
   return t;
 }

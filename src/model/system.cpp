@@ -201,6 +201,41 @@ void finalise(System& system) {
     block.size = static_cast<int>(block.names.size());
     if (block.size > 0) system.blocks.push_back(std::move(block));
   }
+  // Dahl friction of a spring: one bristle deflection per DOF with a friction force.
+  for (size_t i = 0; i < system.springs.size(); ++i) {
+    SpringDamper& sp = system.springs[i];
+    StateBlock block{StateOwner::spring,
+                     static_cast<int>(i),
+                     sp.name,
+                     StateOrder::first,
+                     system.first_order_count,
+                     0,
+                     {},
+                     {}};
+    for (int k = 0; k < kDofCount; ++k) {
+      sp.friction_state[k] = -1;
+      if (sp.friction_force[k] < 0.0) {
+        throw std::invalid_argument("spring '" + sp.name + "' has a negative friction force in " +
+                                    kDofNames[k]);
+      }
+      if (sp.friction_force[k] == 0.0) continue;
+      if (sp.friction_law == FrictionLaw::tanh && !(sp.friction_velocity > 0.0)) {
+        throw std::invalid_argument("spring '" + sp.name +
+                                    "' has tanh friction without a velocity > 0");
+      }
+      if (sp.friction_law != FrictionLaw::dahl) continue;
+      if (!(sp.friction_stiffness > 0.0)) {
+        throw std::invalid_argument("spring '" + sp.name +
+                                    "' has Dahl friction without a stiffness > 0");
+      }
+      sp.friction_state[k] = system.first_order_count++;
+      system.first_order_axis.push_back(k);
+      block.names.push_back(std::string("bristle.") + kDofNames[k]);
+      block.axis.push_back(k);
+    }
+    block.size = static_cast<int>(block.names.size());
+    if (block.size > 0) system.blocks.push_back(std::move(block));
+  }
 }
 
 std::string state_label(const System& system, int index) {
@@ -230,6 +265,7 @@ SystemData make_data(const System& system) {
   }
   data.gap_force.assign(system.gaps.size(), 0.0);
   data.spring_force.assign(system.springs.size(), {});
+  data.spring_friction.assign(system.springs.size(), {});
   data.maxwell_force.assign(system.maxwells.size(), {});
   data.first_order_rate.assign(static_cast<size_t>(system.first_order_count), 0.0);
   return data;
@@ -267,6 +303,9 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
 }
 
 std::vector<double> relaxed_first_order_states(const System& system, const double* q) {
+  // Friction bristles are relaxed at w = 0 (no friction force): a contact at rest can hold any
+  // force below F_c, and statics takes the one that needs none, the spring's own equilibrium.
+  // z is zero-initialised, so only the Maxwell strokes are filled below.
   std::vector<double> z(static_cast<size_t>(system.first_order_count), 0.0);
   const std::vector<double> zero(static_cast<size_t>(system.dof_count), 0.0);
   for (const MaxwellElement& e : system.maxwells) {
@@ -343,12 +382,37 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
     relative_motion(system, sp.body_a, sp.position_a, sp.body_b, sp.position_b, motion_time, q, v,
                     delta, delta_v, include_time_loads);
     Vec5 on_b{};
+    Vec5& friction = data.spring_friction[i];
+    friction = {};
     for (int k = 0; k < kDofCount; ++k) {
       double f = sp.stiffness[k] * delta[k] + sp.preload_force[k];
       if (include_time_loads) f += sp.damping[k] * delta_v[k];
       // A preload spring pushes (f > 0 along its preload) and goes slack instead of pulling.
       if (sp.one_way && sp.preload_force[k] != 0.0) {
         f = sp.preload_force[k] > 0.0 ? std::max(f, 0.0) : std::min(f, 0.0);
+      }
+      // Friction in parallel, along the sliding velocity v = Δ̇ (SpringDamper, FrictionLaw):
+      // relaxed (statics, z absent): none. The Dahl stage writes its block of ż.
+      const double coulomb = sp.friction_force[k];
+      if (coulomb > 0.0) {
+        const int index = sp.friction_state[k];
+        if (index >= 0) {
+          double rate = 0.0;
+          if (z != nullptr) {
+            // Dahl: f = σ w, ẇ = v − |v| w/w_c = v (1 − sign(v) f/F_c).
+            const double w = z[index];
+            friction[k] = sp.friction_stiffness * w;
+            if (include_time_loads) {
+              const double v_slide = delta_v[k];
+              rate = v_slide - std::abs(v_slide) * friction[k] / coulomb;
+            }
+          }
+          data.first_order_rate[static_cast<size_t>(index)] = rate;
+        } else if (include_time_loads) {
+          // f = F_c tanh(v/v_s).
+          friction[k] = coulomb * std::tanh(delta_v[k] / sp.friction_velocity);
+        }
+        f += friction[k];
       }
       on_b[k] = f;
     }
@@ -538,6 +602,15 @@ double mechanical_energy(const System& system, SystemData& data, double t, const
   for (size_t i = 0; i < system.gaps.size(); ++i) {
     const double f = data.gap_force[i];
     if (f > 0.0) energy += 0.5 * f * f / system.gaps[i].stiffness;
+  }
+  // A Dahl bristle stores ½ σ w²: the power into it, σ w ẇ = f v − |v| f²/F_c, is the work of
+  // the friction force f v less what the slide dissipates, |v| f²/F_c ≥ 0.
+  for (const SpringDamper& sp : system.springs) {
+    for (int k = 0; k < kDofCount; ++k) {
+      if (sp.friction_state[k] < 0) continue;
+      const double w = y[2 * n + sp.friction_state[k]];
+      energy += 0.5 * sp.friction_stiffness * w * w;
+    }
   }
   // Maxwell springs store ½ k (Δ − w)² (the dashpot only dissipates).
   for (const MaxwellElement& e : system.maxwells) {

@@ -186,9 +186,17 @@ Recorder make_recorder(const model::System& system) {
   }
   for (const model::SpringDamper& sp : system.springs) {
     for (int k = 0; k < model::kDofCount; ++k) {
-      if (sp.stiffness[k] == 0.0 && sp.damping[k] == 0.0 && sp.preload_force[k] == 0.0) continue;
+      if (sp.stiffness[k] == 0.0 && sp.damping[k] == 0.0 && sp.preload_force[k] == 0.0 &&
+          sp.friction_force[k] == 0.0)
+        continue;
       r.add(sp.name + ".force." + kDofNames[k], k < 3 ? "N" : "N*m",
             "force of the spring on its second body", ChannelSource::forces);
+    }
+    // Its friction part (included in .force), where the spring has friction.
+    for (int k = 0; k < model::kDofCount; ++k) {
+      if (sp.friction_force[k] == 0.0) continue;
+      r.add(sp.name + ".friction_force." + kDofNames[k], k < 3 ? "N" : "N*m",
+            "friction force of the spring on its second body", ChannelSource::forces);
     }
   }
   for (const model::MaxwellElement& e : system.maxwells) {
@@ -282,8 +290,13 @@ void fill_row(const model::System& system, model::SystemData& data, Recorder& r,
   for (size_t i = 0; i < system.springs.size(); ++i) {
     const model::SpringDamper& sp = system.springs[i];
     for (int k = 0; k < model::kDofCount; ++k) {
-      if (sp.stiffness[k] == 0.0 && sp.damping[k] == 0.0 && sp.preload_force[k] == 0.0) continue;
+      if (sp.stiffness[k] == 0.0 && sp.damping[k] == 0.0 && sp.preload_force[k] == 0.0 &&
+          sp.friction_force[k] == 0.0)
+        continue;
       r.row[c++] = data.spring_force[i][k];
+    }
+    for (int k = 0; k < model::kDofCount; ++k) {
+      if (sp.friction_force[k] != 0.0) r.row[c++] = data.spring_friction[i][k];
     }
   }
   for (size_t i = 0; i < system.maxwells.size(); ++i) {

@@ -80,14 +80,16 @@ TEST(BearingEvaluate, AllocatesNothing) {
 }
 
 // The whole dynamics right-hand side (DESIGN.md §5): bearings with the cage shift, springs,
-// gaps, gravity, base excitation, defects of every kind (surface layer) with contact damping —
-// for the shipped thesis, ESA and rail cases.
+// gaps, gravity, base excitation, defects of every kind (surface layer) with contact damping,
+// Dahl friction on a preload spring (a connector state) — for the shipped thesis, ESA and rail
+// cases.
 TEST(SystemRhs, AllocatesNothing) {
-  for (const char* name : {"thesis_5dof.toml", "esa_soft_preload_sine.toml", "rail_axle.toml",
-                           "thesis_5dof_defects.toml", "rail_axle_pit.toml"}) {
+  for (const char* name :
+       {"thesis_5dof.toml", "esa_soft_preload_sine.toml", "rail_axle.toml",
+        "thesis_5dof_defects.toml", "rail_axle_pit.toml", "esa_soft_preload_friction.toml"}) {
     const config::Case c = config::read_case(std::string(RACEWAY_SOURCE_DIR) + "/examples/" + name);
     model::SystemData data = model::make_data(c.system);
-    std::vector<double> y(static_cast<size_t>(2 * c.system.dof_count), 1e-7), ydot(y.size());
+    std::vector<double> y(static_cast<size_t>(c.system.state_size()), 1e-7), ydot(y.size());
     g_allocations = 0;
     g_armed = true;
     for (int i = 0; i < 10; ++i) model::rhs(c.system, data, 1e-4 * i, y.data(), ydot.data());

@@ -396,6 +396,8 @@ between = ["housing", "ground"]
 dofs = ["x", "y"]
 stiffness = "1e4 N/mm"
 damping = "100 N*s/m"
+friction_force = "2 N"
+friction_stiffness = "1e3 N/mm"
 
 [[connector]]
 type = "spring_damper"
@@ -490,6 +492,9 @@ between = ["mass", "ring"]
 stiffness = "10 N/mm"
 preload = "5 N"
 damping = "1 N*s/m"
+friction_force = "0.5 N"
+friction_law = "tanh"
+friction_velocity = "1 mm/s"
 
 [[connector]]
 type = "spring_damper"

@@ -26,10 +26,11 @@
 //
 // State layout (DESIGN.md §6 "state blocks"): y = [q (n), q̇ (n), z (m)]. q holds the
 // second-order DOFs of the bodies, z the first-order states that connectors own (a Maxwell
-// element's dashpot stroke; later elastomer, friction and element states). Every owner declares
-// one StateBlock: where its states sit, their names and units for the recorder, and it is the
-// only writer of its block's derivatives. Stateless connectors (bearings, springs, gaps) own no
-// block and cost nothing extra. With m = 0 the layout is exactly the historical [q, q̇].
+// element's dashpot stroke, a friction bristle of a spring; later elastomer and element states).
+// Every owner declares one StateBlock: where its states sit, their names and units for the
+// recorder, and it is the only writer of its block's derivatives. Stateless connectors (bearings,
+// gaps, springs without Dahl friction) own no block and cost nothing extra. With m = 0 the layout is exactly the
+// historical [q, q̇].
 #pragma once
 
 #include <array>
@@ -124,25 +125,49 @@ enum class StateOrder {
   first,   ///< states with their own first-order law (connector internals)
 };
 
-enum class StateOwner { body, maxwell };
+enum class StateOwner { body, maxwell, spring };
 
 /// One owner's contiguous part of the state vector (DESIGN.md §6).
 struct StateBlock {
   StateOwner owner = StateOwner::body;
-  int owner_index = -1;  ///< into System::bodies or System::maxwells
+  int owner_index = -1;  ///< into System::bodies, System::maxwells or System::springs
   std::string owner_name;
   StateOrder order = StateOrder::second;
   /// Second order: index of the first DOF in q (its velocity is at n + offset in y).
   /// First order: index of the first state in z (in y at 2n + offset).
   int offset = 0;
   int size = 0;
-  std::vector<std::string> names;  ///< per state, e.g. "x", "theta_y", "stroke.z"
+  std::vector<std::string> names;  ///< per state, e.g. "x", "theta_y", "stroke.z", "bristle.z"
   std::vector<int> axis;           ///< per state, 0..4: translation (m) or rotation (rad) DOF
 };
 
+/// Coulomb friction in parallel with a spring–damper (issue 14 item 8: the sliding inner ring of
+/// a soft preload on its shaft, the interfaces of Belleville washers). Both laws are smooth, so
+/// an explicit Runge–Kutta integrator sees no switch; v = q̇_A − q̇_B is the sliding velocity.
+enum class FrictionLaw {
+  none,
+  /// Dahl (1968, The Aerospace Corp. TOR-0158(3107-18)-1; Dahl, AIAA J. 14 (1976) 1675), the
+  /// exponent-1 form, as the bristle state of LuGre without its Stribeck and viscous terms
+  /// (Åström & Canudas de Wit, IEEE Control Systems 28(6), 2008, eqs. 1–3): a bristle deflection
+  /// w, the connector's own first-order state, with
+  ///   ẇ = v − |v| w / w_c,   f = σ w,   w_c = F_c / σ (presliding displacement),
+  /// so |f| < F_c always, f → F_c sign(v) after a slide of a few w_c, and at rest the contact
+  /// sticks as a spring σ (no creep under a force below F_c). The law is rate-independent: the
+  /// loop of a displacement cycle of amplitude X has the area 4 F_c (X − w_c tanh(X/w_c)) at any
+  /// speed. Its stiffest root, −|v|/w_c while sliding, and the stuck spring σ on the bodies are
+  /// bounded by the choice of σ: nothing scales with 1/v (why this law is the default).
+  dahl,
+  /// f = F_c tanh(v / v_s), v_s the regularisation velocity (stateless). At rest it is a viscous
+  /// damper F_c/v_s, which an explicit integrator must resolve on the lightest body it touches
+  /// (step ≲ 2 m v_s/F_c); under a held force below F_c it creeps at v_s atanh(f/F_c).
+  tanh,
+};
+
 /// Linear spring–damper between two bodies, per DOF (a zero stiffness and damping DOF is absent).
-/// force on body B = k (q_A − q_B − preload_length) + c (q̇_A − q̇_B) + preload_force, and the
-/// opposite on A. Preload forces act as if the spring were compressed at zero displacement.
+/// force on body B = k (q_A − q_B − preload_length) + c (q̇_A − q̇_B) + preload_force + f_friction,
+/// and the opposite on A. Preload forces act as if the spring were compressed at zero
+/// displacement. A one-way (preload) spring goes slack instead of pulling; its friction does not
+/// (the ring still rubs on the shaft).
 struct SpringDamper {
   std::string name;
   int body_a = -1;
@@ -153,6 +178,12 @@ struct SpringDamper {
   std::array<double, kDofCount> damping{};        ///< [N s/m] or [N m s/rad]
   std::array<double, kDofCount> preload_force{};  ///< [N] or [N m], pushes A towards −, B towards +
   bool one_way = false;  ///< preload spring: it can push but never pull (a slack spring floats)
+  FrictionLaw friction_law = FrictionLaw::none;
+  std::array<double, kDofCount> friction_force{};  ///< F_c [N] or [N m] per DOF, 0 = none
+  double friction_stiffness = 0.0;                 ///< σ [N/m] (or [N m/rad]), Dahl
+  double friction_velocity = 0.0;                  ///< v_s [m/s] (or [rad/s]), tanh
+  /// Index of the bristle deflection w in z (finalise; Dahl only), −1 = no state on this DOF.
+  std::array<int, kDofCount> friction_state{-1, -1, -1, -1, -1};
 };
 
 /// One-sided contact along one DOF (snubber, end stop): engages when the relative displacement
@@ -229,6 +260,8 @@ struct SystemData {
   std::vector<std::vector<double>> clearance_rate;          ///< de/dt per contact (contact damping)
   std::vector<double> gap_force;                            ///< force of each gap at the last rhs
   std::vector<std::array<double, kDofCount>> spring_force;  ///< on body B, per spring, last rhs
+  /// The friction part of spring_force (on body B), per spring, at the last rhs.
+  std::vector<std::array<double, kDofCount>> spring_friction;
   std::vector<std::array<double, kDofCount>> maxwell_force;  ///< on body B, per Maxwell, last rhs
   std::vector<double> first_order_rate;                      ///< ż (m) at the last rhs
   long long rhs_evaluations = 0;
