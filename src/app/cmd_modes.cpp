@@ -103,10 +103,12 @@ void add_modes_command(CLI::App& app) {
     }
     if (system.first_order_count > 0) {
       // With connector states the undamped table sees them relaxed; the state-space roots are
-      // the answer, and the real ones are their relaxations.
+      // the answer, and the real ones are their relaxations (a stuck Dahl bristle adds a root
+      // 0: any held friction force below F_c is an equilibrium).
       fmt::print(
-          "\n{} connector state(s) (Maxwell elements): the undamped table treats them as "
-          "relaxed; the damped roots above include them.\nreal roots [1/s]:",
+          "\n{} connector state(s) (Maxwell strokes, friction bristles): the undamped table "
+          "treats them as relaxed; the damped roots above include them (friction as stuck)."
+          "\nreal roots [1/s]:",
           system.first_order_count);
       for (double r : modal.real_roots) fmt::print(" {:.6g}", r);
       fmt::print("\n");

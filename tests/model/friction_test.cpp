@@ -199,6 +199,56 @@ TEST(Friction, DahlBristleIsAStateBlockRelaxedInStatics) {
   EXPECT_NEAR(with - without, 0.5 * 1e6 * 2.5e-6 * 2.5e-6, 1e-15);
 }
 
+// Free vibration of a mass on a spring with Coulomb friction (Den Hartog, Trans. ASME 53
+// (1931) APM-53-9; Inman, Engineering Vibration §2.7): the period stays 2π√(m/k) and every
+// half cycle the amplitude drops by exactly 2 F_c/k, until an extremum falls inside the
+// stick band |x| ≤ F_c/k. m = 1 kg, k = 1e5 N/m, F_c = 5 N: 100 µm per half cycle from 1 mm.
+// Dahl with w_c = 0.1 µm (0.1 % of the drop): each extremum within 0.5 µm of the closed form.
+TEST(Friction, DahlFreeVibrationLosesTwiceTheFrictionOverStiffnessPerHalfCycle) {
+  const double mass = 1.0, k = 1e5, coulomb = 5.0, x0 = 1e-3;
+  System system;
+  system.bodies = {fixed_body("ground", BodyKind::ground)};
+  Body slider;
+  slider.name = "slider";
+  slider.mass = mass;
+  slider.state_index = {-1, -1, 0, -1, -1};
+  system.bodies.push_back(slider);
+  SpringDamper sp;
+  sp.name = "mount";
+  sp.body_a = 1;
+  sp.body_b = 0;
+  sp.stiffness[2] = k;
+  sp.friction_law = FrictionLaw::dahl;
+  sp.friction_force[2] = coulomb;
+  sp.friction_stiffness = coulomb / 1e-7;
+  system.springs = {sp};
+  finalise(system);
+  SystemData data = make_data(system);
+  const double period = kTwoPi * std::sqrt(mass / k);
+  std::vector<double> x;
+  solver::Options o = tight();
+  const auto outcome =
+      solver::integrate(system, data, {x0, 0.0, 0.0}, 0.0, 6.0 * period, period / 4000.0, o,
+                        [&](double, const std::vector<double>& y) {
+                          x.push_back(y[0]);
+                          return true;
+                        });
+  ASSERT_TRUE(outcome.complete) << outcome.message;
+  // The extrema (local maxima of |x|) after n half cycles: |x_n| = x0 − n · 2F_c/k; checked
+  // for n = 1..7 (0.9 mm down to 0.3 mm), well before the motion sticks.
+  const double drop = 2.0 * coulomb / k;
+  std::vector<double> extrema;
+  for (size_t i = 1; i + 1 < x.size(); ++i) {
+    if (std::abs(x[i]) >= std::abs(x[i - 1]) && std::abs(x[i]) > std::abs(x[i + 1])) {
+      extrema.push_back(std::abs(x[i]));
+    }
+  }
+  ASSERT_GE(extrema.size(), 8u);
+  for (size_t n = 1; n < 8; ++n) {
+    EXPECT_NEAR(extrema[n - 1], x0 - static_cast<double>(n) * drop, 0.5e-6) << n;
+  }
+}
+
 TEST(Friction, AFrictionLawNeedsItsRegularisation) {
   System dahl = friction_rig(1.0, FrictionLaw::dahl, 1e-6);
   dahl.springs[0].friction_stiffness = 0.0;
