@@ -278,7 +278,8 @@ TEST(ResolvedConfig, EveryRunExampleReadsBackAsTheSameCaseAndRun) {
   }
 }
 
-// What the examples do not use, in one case: a late ramp, springs on several DOFs, a gap on both
+// What the examples do not use, in one case: a late ramp, springs on several DOFs (one with Dahl
+// friction), a gap on both
 // sides, gravity along −y, table, unbalance and force loads, initial offsets, gyroscopic terms,
 // rk4, every defect kind and contact damping law, a roller bearing with its slice count.
 constexpr const char* kEverything = R"(
@@ -453,7 +454,8 @@ TEST(ResolvedConfig, EveryKindOfConnectorLoadAndDefectReadsBack) {
   expect_round_trip(c);
 }
 
-// Base excitation of every kind on a soft-preloaded mass, with a speed table.
+// Base excitation of every kind on a soft-preloaded mass (tanh friction on its preload spring),
+// with a speed table.
 std::string shaker_case(const std::string& excitation) {
   return R"(
 [simulation]
