@@ -279,9 +279,9 @@ TEST(ResolvedConfig, EveryRunExampleReadsBackAsTheSameCaseAndRun) {
 }
 
 // What the examples do not use, in one case: a late ramp, springs on several DOFs (one with Dahl
-// friction), a gap on both
-// sides, gravity along −y, table, unbalance and force loads, initial offsets, gyroscopic terms,
-// rk4, every defect kind and contact damping law, a roller bearing with its slice count.
+// friction), a gap on both sides, gravity along −y, table, unbalance and force loads, initial
+// offsets, gyroscopic terms, rk4, every defect kind and contact damping law, a roller bearing
+// with its slice count.
 constexpr const char* kEverything = R"(
 [simulation]
 duration = "10 ms"
