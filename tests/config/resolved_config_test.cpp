@@ -279,9 +279,10 @@ TEST(ResolvedConfig, EveryRunExampleReadsBackAsTheSameCaseAndRun) {
   }
 }
 
-// What the examples do not use, in one case: a late ramp, springs on several DOFs, a gap on both
-// sides, gravity along −y, table, unbalance and force loads, initial offsets, gyroscopic terms,
-// rk4, every defect kind and contact damping law, a roller bearing with its slice count.
+// What the examples do not use, in one case: a late ramp, springs on several DOFs (one with Dahl
+// friction), a gap on both sides, gravity along −y, table, unbalance and force loads, initial
+// offsets, gyroscopic terms, rk4, every defect kind and contact damping law, a roller bearing
+// with its slice count.
 constexpr const char* kEverything = R"(
 [simulation]
 duration = "10 ms"
@@ -397,6 +398,8 @@ between = ["housing", "ground"]
 dofs = ["x", "y"]
 stiffness = "1e4 N/mm"
 damping = "100 N*s/m"
+friction_force = "2 N"
+friction_stiffness = "1e3 N/mm"
 
 [[connector]]
 type = "spring_damper"
@@ -452,7 +455,8 @@ TEST(ResolvedConfig, EveryKindOfConnectorLoadAndDefectReadsBack) {
   expect_round_trip(c);
 }
 
-// Base excitation of every kind on a soft-preloaded mass, with a speed table.
+// Base excitation of every kind on a soft-preloaded mass (tanh friction on its preload spring),
+// with a speed table.
 std::string shaker_case(const std::string& excitation) {
   return R"(
 [simulation]
@@ -491,6 +495,9 @@ between = ["mass", "ring"]
 stiffness = "10 N/mm"
 preload = "5 N"
 damping = "1 N*s/m"
+friction_force = "0.5 N"
+friction_law = "tanh"
+friction_velocity = "1 mm/s"
 
 [[connector]]
 type = "spring_damper"
