@@ -50,7 +50,26 @@ std::optional<Labelling> find_labelling(const io::ResultsData& data, std::size_t
         c.inner_body.empty() ? nullptr : find_channel(data, c.inner_body + ".speed");
     const auto* outer_speed =
         c.outer_body.empty() ? nullptr : find_channel(data, c.outer_body + ".speed");
-    if (inner_speed == nullptr && outer_speed == nullptr) continue;
+    if (inner_speed == nullptr && outer_speed == nullptr) {
+      // With an [output] selection a spinning ring's speed may simply not have been recorded.
+      const auto resolved = data.text_attributes.find("resolved_config");
+      const auto output = resolved == data.text_attributes.end()
+                              ? std::string::npos
+                              : resolved->second.find("[output]");
+      if (output != std::string::npos &&
+          resolved->second.find("signals", output) != std::string::npos) {
+        std::string bodies;
+        for (const std::string& body : {c.inner_body, c.outer_body}) {
+          if (body.empty() || body == "ground") continue;
+          bodies += fmt::format("{}\"{}.speed\"", bodies.empty() ? "" : " or ", body);
+        }
+        reason = fmt::format(
+            "the file does not record {} (the case's [output] signals leave it out); add it to "
+            "label the fault families of bearing '{}'",
+            bodies, c.name);
+      }
+      continue;
+    }
     if (!c.bearing) {
       reason = fmt::format("the bearing of the stored configuration cannot be read: {}", c.error);
       continue;

@@ -86,13 +86,17 @@ SpectrumAnalysis analyse_spectrum(const std::vector<double>& samples, double sam
   return out;
 }
 
-std::optional<BearingAtSpeed> bearing_of_results_file(const io::SampledSignal& input) {
+std::optional<BearingAtSpeed> bearing_of_results_file(const io::SampledSignal& input,
+                                                      std::string* why_not) {
   // A Raceway results file records `complete`; other files (CSV, .mat) know no bearing.
   if (input.scalars.count("complete") == 0) return std::nullopt;
   const io::ResultsData data = io::read_results(input.path);
-  std::string why_not;
-  const auto labelling = find_labelling(data, data.time.size(), why_not);
-  if (!labelling) return std::nullopt;
+  std::string reason;
+  const auto labelling = find_labelling(data, data.time.size(), reason);
+  if (!labelling) {
+    if (why_not != nullptr) *why_not = reason;
+    return std::nullopt;
+  }
   return BearingAtSpeed{labelling->bearing, labelling->shaft_hz};
 }
 

@@ -190,7 +190,12 @@ std::optional<analysis::BearingAtSpeed> label_bearing(const Options& o,
                        "a speed labels peaks only together with a bearing",
                        "--bearing B --speed S");
     }
-    return analysis::bearing_of_results_file(input);
+    std::string why_not;
+    auto own = analysis::bearing_of_results_file(input, &why_not);
+    if (!own && !why_not.empty() && !o.json) {
+      fmt::print(stderr, "note: no fault-family labels: {}\n", why_not);
+    }
+    return own;
   }
   analysis::BearingAtSpeed labels{config::resolve_bearing(o.bearing), 0.0};
   if (!o.speed.empty()) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
@@ -237,6 +238,39 @@ TEST(AnalyzeCliOrders, RunUpWithSpeedSignal) {
   EXPECT_NEAR(j["mean_shaft_hz"].get<double>(), 30.0, 0.01);
   EXPECT_DOUBLE_EQ(j["peaks"][0]["frequency"].get<double>(),
                    j["peaks"][0]["order"].get<double>() * j["mean_shaft_hz"].get<double>());
+}
+
+}  // namespace
+}  // namespace raceway::test
+
+namespace raceway::test {
+namespace {
+
+// A run whose [output] selection leaves the speed out cannot label fault families: analyze says
+// so and names the channel to add; with the speed recorded the labels are back.
+TEST(AnalyzeCliSelection, MissingSpeedChannelIsExplained) {
+  const fs::path dir = fs::temp_directory_path() / ("raceway_sel_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ifstream in(std::string(RACEWAY_SOURCE_DIR) + "/examples/thesis_5dof.toml");
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  for (const bool with_speed : {false, true}) {
+    const fs::path c = dir / (with_speed ? "with.toml" : "without.toml");
+    std::ofstream(c) << text << "\n[output]\nsignals = [\"shaft.acceleration.x\""
+                     << (with_speed ? ", \"shaft.speed\"" : "") << "]\n";
+    const std::string h5 = (dir / (with_speed ? "with.h5" : "without.h5")).string();
+    ASSERT_EQ(
+        run_cli("run '" + c.string() + "' -o '" + h5 + "' --duration '0.2 s' --quiet").exit_code,
+        0);
+    const auto r = run_cli("analyze '" + h5 + "' --signal shaft.acceleration.x --envelope");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    if (with_speed) {
+      EXPECT_EQ(r.err.find("no fault-family labels"), std::string::npos) << r.err;
+    } else {
+      EXPECT_NE(r.err.find("\"shaft.speed\""), std::string::npos) << r.err;
+    }
+  }
+  std::error_code ignored;
+  fs::remove_all(dir, ignored);
 }
 
 }  // namespace

@@ -77,8 +77,10 @@ struct BearingAtSpeed {
 
 /// The bearing and shaft speed a Raceway results file labels itself with (its stored
 /// configuration and the median of its speed channel, analysis/results_labelling.hpp); nullopt
-/// for other files and for runs without a spinning bearing.
-std::optional<BearingAtSpeed> bearing_of_results_file(const io::SampledSignal& input);
+/// for other files and for runs without a spinning bearing, with the reason in *why_not when
+/// given (empty for files that are not Raceway results).
+std::optional<BearingAtSpeed> bearing_of_results_file(const io::SampledSignal& input,
+                                                      std::string* why_not = nullptr);
 
 /// What labels the peaks of one analysis.
 struct PeakLabelling {
