@@ -4,8 +4,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "raceway/analysis/signal_analysis.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/core/units.hpp"
+#include "raceway/io/signal_input.hpp"
 
 namespace raceway::app {
 
@@ -15,6 +17,14 @@ inline const SourceLocation command_line{"<command line>", 0};
 /// Parse an option value such as "1797 rpm" into SI; InputError naming the option otherwise.
 double parse_option_quantity(const std::string& text, units::Dimension dimension,
                              const std::string& option_name);
+
+/// A named bearing at a shaft speed for fault-family frequencies (`analyze`, `diagnose`):
+/// `bearing` a catalogue name or bearing TOML file, the speed from `speed` (e.g. "1797 rpm")
+/// or else the file's one *RPM variable. InputError naming --speed when there is none or it is
+/// not a finite positive speed.
+analysis::BearingAtSpeed named_bearing_at_speed(const std::string& bearing,
+                                                const std::string& speed,
+                                                const io::SampledSignal& input);
 
 /// Print JSON to stdout, indented, with a trailing newline.
 void print_json(const nlohmann::json& value);

@@ -197,21 +197,7 @@ std::optional<analysis::BearingAtSpeed> label_bearing(const Options& o,
     }
     return own;
   }
-  analysis::BearingAtSpeed labels{config::resolve_bearing(o.bearing), 0.0};
-  if (!o.speed.empty()) {
-    labels.shaft_hz = parse_option_quantity(o.speed, units::Dimension::angular_speed, "--speed") /
-                      (2.0 * units::pi);
-  } else if (const auto from_file = analysis::shaft_speed_from_file(input)) {
-    labels.shaft_hz = *from_file;
-  } else {
-    throw InputError(command_line, "--speed", "", "no shaft speed given and none in the file",
-                     "--speed with a unit, e.g. \"1797 rpm\", or a file with one *RPM variable");
-  }
-  if (!(labels.shaft_hz > 0.0)) {
-    throw InputError(command_line, "--speed", "\"" + o.speed + "\"", "not positive",
-                     "a shaft speed > 0, e.g. \"1797 rpm\"");
-  }
-  return labels;
+  return named_bearing_at_speed(o.bearing, o.speed, input);
 }
 
 // The spectrum settings of the options; --band checked against Nyquist.

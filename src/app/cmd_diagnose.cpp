@@ -51,21 +51,7 @@ analysis::BearingAtSpeed diagnosed_bearing(const Options& o, const io::SampledSi
                      "--bearing with a catalogue name (raceway catalogue) or a bearing TOML "
                      "file; a Raceway results file of a run with a spinning bearing needs none");
   }
-  analysis::BearingAtSpeed b{config::resolve_bearing(o.bearing), 0.0};
-  if (!o.speed.empty()) {
-    b.shaft_hz = parse_option_quantity(o.speed, units::Dimension::angular_speed, "--speed") /
-                 (2.0 * units::pi);
-  } else if (const auto from_file = analysis::shaft_speed_from_file(input)) {
-    b.shaft_hz = *from_file;
-  } else {
-    throw InputError(command_line, "--speed", "", "no shaft speed given and none in the file",
-                     "--speed with a unit, e.g. \"1797 rpm\", or a file with one *RPM variable");
-  }
-  if (!(b.shaft_hz > 0.0) || !std::isfinite(b.shaft_hz)) {
-    throw InputError(command_line, "--speed", "\"" + o.speed + "\"", "not a positive speed",
-                     "a finite shaft speed > 0, e.g. \"1797 rpm\"");
-  }
-  return b;
+  return named_bearing_at_speed(o.bearing, o.speed, input);
 }
 
 void print_text(const Options& o, const io::SampledSignal& input, const analysis::BearingAtSpeed& b,
