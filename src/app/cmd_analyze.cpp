@@ -5,6 +5,8 @@
 // options, calls them and prints.
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
@@ -18,6 +20,7 @@
 #include "raceway/analysis/stored_frequencies.hpp"
 #include "raceway/config/catalogue.hpp"
 #include "raceway/core/error.hpp"
+#include "raceway/io/output_path.hpp"
 #include "raceway/io/signal_input.hpp"
 #include "raceway/signal/spectrum.hpp"
 #include "raceway/signal/statistics.hpp"
@@ -128,6 +131,24 @@ void run_orders(const Options& o, const io::SampledSignal& input) {
   const std::vector<double> speed_hz = order_speed(o, input);
   std::optional<geometry::BearingGeometry> bearing;
   if (!o.bearing.empty()) bearing = config::resolve_bearing(o.bearing);
+  // The resampled record is bounded before any work (issue 17 finding 7: 1e8 samples per
+  // revolution of a 1000-sample file took 14 GB): at most 16 × the record or 2^24 samples.
+  if (o.samples_per_revolution > 0) {
+    double revolutions = 0.0;
+    for (double f : speed_hz) revolutions += std::isfinite(f) ? std::abs(f) / input.sample_rate : 0;
+    const double resampled = revolutions * static_cast<double>(o.samples_per_revolution);
+    const double limit = std::max(16.0 * static_cast<double>(input.values.size()), 16777216.0);
+    if (resampled > limit) {
+      throw InputError(
+          command_line, "--samples-per-rev", std::to_string(o.samples_per_revolution),
+          fmt::format("{:.4g} revolutions x {} samples per revolution = {:.3g} resampled samples, "
+                      "more than the limit of {:.3g} (16 x the record's {} samples, at least 2^24)",
+                      revolutions, o.samples_per_revolution, resampled, limit,
+                      input.values.size()),
+          fmt::format("at most {:.0f} samples per revolution for this record",
+                      std::floor(limit / std::max(revolutions, 1e-300))));
+    }
+  }
   analysis::OrderAnalysis result;
   try {
     result =
@@ -493,7 +514,11 @@ void add_analyze_command(CLI::App& app) {
   envelope->excludes(stats)->excludes(stft);
   stats->excludes(stft);
   for (auto* other : {spectrum, psd, envelope, stats, stft}) orders->excludes(other);
-  cmd->callback([] { run(o); });
+  cmd->callback([] {
+    // Never write over the file being analysed (issue 17 finding 8).
+    if (!o.output.empty()) io::check_output_path(o.output, io::OutputKind::text, {o.file});
+    run(o);
+  });
 }
 
 }  // namespace raceway::app

@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "raceway/config/static_case.hpp"
 #include "raceway/core/error.hpp"
+#include "raceway/io/output_path.hpp"
 
 namespace raceway::app {
 namespace {
@@ -36,7 +37,9 @@ void write_csv(const std::string& path, const statics::AxialCurve& curve) {
   }
   std::stable_sort(rows.begin(), rows.end(),
                    [](const Row& a, const Row& b) { return a.deflection < b.deflection; });
-  const std::string temporary = path + ".tmp";
+  // A character device or FIFO (/dev/stdout) is written in place, never renamed over.
+  const bool through = io::writes_through(path);
+  const std::string temporary = through ? path : path + ".tmp";
   {
     std::ofstream out(temporary);
     if (!out) {
@@ -54,6 +57,8 @@ void write_csv(const std::string& path, const statics::AxialCurve& curve) {
                        "a path on a disk with space");
     }
   }
+  if (through) return;
+  io::require_replaceable(path);
   std::filesystem::rename(temporary, path);
 }
 
@@ -102,6 +107,7 @@ void add_curve_command(CLI::App& app) {
                        "not a usable number of curve points", "an integer from 2 to 100000");
     }
     const config::StaticCase c = config::read_static_case(o.file, false);
+    if (!o.output.empty()) io::check_output_path(o.output, io::OutputKind::text, {o.file});
     if (c.spec.arrangement == statics::Arrangement::single) {
       const auto type = c.spec.bearings[0].type;
       if (type == geometry::BearingType::cylindrical_roller) {

@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "raceway/config/case_config.hpp"
 #include "raceway/core/error.hpp"
+#include "raceway/io/output_path.hpp"
 #include "raceway/io/results_file.hpp"
 #include "raceway/run/accuracy.hpp"
 #include "raceway/run/run_case.hpp"
@@ -91,6 +92,10 @@ void add_run_command(CLI::App& app) {
       output =
           std::filesystem::path(o.case_file).replace_extension(o.csv ? ".csv" : ".h5").string();
     }
+    // Before any work: not over the case or a file it reads, not a directory, HDF5 only to a
+    // regular file (issue 17 findings 8, 9, 18).
+    io::check_output_path(output, o.csv ? io::OutputKind::text : io::OutputKind::hdf5,
+                          config::input_files(c));
 
     // The order below is that of the run before the pipeline moved to run/run_case.hpp:
     // equilibrium start, writer, natural frequencies (using the run's scratch), integration.

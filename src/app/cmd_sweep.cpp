@@ -5,10 +5,13 @@
 #include <cstdlib>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "raceway/config/case_config.hpp"
 #include "raceway/core/error.hpp"
+#include "raceway/io/output_path.hpp"
 #include "raceway/sweep/executor.hpp"
 #include "raceway/sweep/sweep_plan.hpp"
 
@@ -66,6 +69,13 @@ void add_sweep_command(CLI::App& app) {
                        "negative number of workers", "an integer >= 1 (0 = all cores)");
     }
     const config::SweepPlan plan = sweep::read_sweep(o.sweep_file);
+    // Before any case runs: not over the sweep file, its base case or a file the base case
+    // reads (issue 17 finding 8), and a regular file (finding 9).
+    std::vector<std::string> inputs{o.sweep_file, plan.base_path};
+    for (const std::string& f : config::input_files(config::read_case(plan.base_path))) {
+      inputs.push_back(f);
+    }
+    io::check_output_path(o.output, io::OutputKind::hdf5, inputs);
     sweep::SweepOptions options;
     options.jobs =
         o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -7,6 +7,28 @@
 #include "commands.hpp"
 #include "raceway/core/error.hpp"
 
+namespace {
+
+// An option given with an empty value (`--duration ""`) is an error, not the option left out
+// (issue 17 finding 17): every option that takes a value gets this check.
+void refuse_empty_values(CLI::App& app) {
+  const CLI::Validator non_empty(
+      [](std::string& value) {
+        return value.empty() ? std::string("an empty value (leave the option out instead)")
+                             : std::string();
+      },
+      "", "NON_EMPTY");
+  for (CLI::App* command : app.get_subcommands({})) {
+    for (CLI::Option* option : command->get_options()) {
+      if (option->get_type_size_max() > 0) option->check(non_empty);
+    }
+  }
+}
+
+}  // namespace
+
+// Exit codes (docs/exit_codes.md): 0 success (and --help, --version), 2 bad input (CLI parse
+// errors included), 3 no correct answer, 4 internal or I/O error.
 int main(int argc, char** argv) {
   CLI::App app{
       "Raceway: rolling-element bearing analysis and vibration simulation.\n"
@@ -23,10 +45,12 @@ int main(int argc, char** argv) {
   raceway::app::add_analyze_command(app);
   raceway::app::add_report_command(app);
   raceway::app::add_sweep_command(app);
+  refuse_empty_values(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
-    return app.exit(error);
+    // CLI11 prints the message (or the help) and has its own codes 105-114: one contract here.
+    return app.exit(error) == 0 ? 0 : 2;
   } catch (const raceway::InputError& error) {
     fmt::print(stderr, "raceway: error: {}\n", error.what());
     return 2;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "raceway/config/bearing_config.hpp"
@@ -161,6 +162,9 @@ void read_output(TableReader& t, OutputSettings& output) {
   t.finish();
 }
 
+// RK4 steps of one run at most: ~10 min of a 5-DOF thesis case (bounds finding 5 of issue 17).
+constexpr double kMaxFixedSteps = 1e9;
+
 void read_simulation(TableReader& root, SimulationSettings& s, const CaseOverrides& overrides) {
   auto table = root.table("simulation");
   if (!table) {
@@ -173,15 +177,52 @@ void read_simulation(TableReader& root, SimulationSettings& s, const CaseOverrid
   s.sample_rate = overrides.sample_rate ? *overrides.sample_rate
                                         : positive(t, "sample_rate", Dimension::frequency);
   if (overrides.sample_rate) t.accept("sample_rate");
-  if (!(s.duration > 0.0) || !(s.sample_rate > 0.0)) {
-    throw InputError({"<command line>", 0}, "--duration/--sample-rate", "",
-                     "duration and sample rate must be positive");
+  // Errors about the number of samples blame what set it: a command-line override (issue 17
+  // finding 16) or the case file.
+  const auto fail_samples = [&](const std::string& problem, const std::string& valid) {
+    if (overrides.duration || overrides.sample_rate) {
+      const std::string option = overrides.duration && overrides.sample_rate
+                                     ? "--duration/--sample-rate"
+                                 : overrides.duration ? "--duration"
+                                                      : "--sample-rate";
+      const std::string value = overrides.duration && overrides.sample_rate
+                                    ? fmt::format("{:g} s, {:g} Hz", s.duration, s.sample_rate)
+                                : overrides.duration ? fmt::format("{:g} s", s.duration)
+                                                     : fmt::format("{:g} Hz", s.sample_rate);
+      throw InputError({"<command line>", 0}, option, value, problem, valid);
+    }
+    t.fail("sample_rate", problem, valid);
+  };
+  if (!std::isfinite(s.duration) || !(s.duration > 0.0) || !std::isfinite(s.sample_rate) ||
+      !(s.sample_rate > 0.0)) {
+    fail_samples("duration and sample rate must be positive and finite",
+                 "a finite time > 0 and a finite frequency > 0");
   }
-  if (s.duration * s.sample_rate > 2e9) {
-    t.fail("sample_rate",
-           fmt::format("{:.3g} output samples is more than Raceway records in one run",
-                       s.duration * s.sample_rate),
-           "duration × sample_rate ≤ 2e9");
+  const double samples = s.duration * s.sample_rate;  // output intervals in the run
+  if (samples > 2e9) {
+    fail_samples(fmt::format("duration × sample_rate = {:.3g} output samples is more than "
+                             "Raceway records in one run",
+                             samples),
+                 "duration × sample_rate ≤ 2e9: a shorter duration or a lower sample_rate");
+  }
+  // A run that simulates nothing (issue 17 finding 12): at least 2 samples, and the last one
+  // (at floor(duration × rate) intervals) within 1 % of the duration.
+  const double intervals = std::floor(samples + 1e-9);
+  if (intervals < 1.0) {
+    fail_samples(fmt::format("{:.3g} s at {:.3g} Hz records fewer than 2 samples", s.duration,
+                             s.sample_rate),
+                 fmt::format("at least 2 samples: sample_rate ≥ 1/duration = {:.3g} Hz, or "
+                             "duration ≥ 1/sample_rate = {:.3g} s",
+                             1.0 / s.duration, 1.0 / s.sample_rate));
+  }
+  if (intervals / s.sample_rate < 0.99 * s.duration) {
+    fail_samples(fmt::format("the last sample at {:.4g} s leaves {:.3g} % of the {:.4g} s "
+                             "duration unsimulated",
+                             intervals / s.sample_rate,
+                             100.0 * (1.0 - intervals / (s.sample_rate * s.duration)),
+                             s.duration),
+                 "a duration that is (close to) a whole number of output intervals, or a "
+                 "higher sample_rate");
   }
   const auto method = t.optional_choice("integrator", {"arkode", "arkode_implicit", "cvode", "rk4"})
                           .value_or("arkode");
@@ -237,10 +278,27 @@ void read_simulation(TableReader& root, SimulationSettings& s, const CaseOverrid
            "leave it out, or set integrator = \"arkode\"");
   }
   s.solver.fixed_step = t.quantity_or("step", Dimension::time, 0.0);
-  if (s.solver.fixed_step < 0.0) t.fail("step", "must be positive", "a time > 0 (rk4 only)");
+  if (s.solver.fixed_step < 0.0 || !std::isfinite(s.solver.fixed_step)) {
+    t.fail("step", "must be positive and finite", "a time > 0 (rk4 only)");
+  }
   if (t.has("step") && s.solver.method != solver::Method::rk4) {
     t.fail("step", "a fixed step applies to integrator = \"rk4\" only",
            "leave it out, or set integrator = \"rk4\"");
+  }
+  if (s.solver.method == solver::Method::rk4) {
+    // The step count of a fixed-step run is known before it starts (issue 17 finding 5); in
+    // doubles, since 1e-300 s steps overflow any integer. Same rounding as integrate_rk4.
+    const double interval = 1.0 / s.sample_rate;
+    const double requested = s.solver.fixed_step > 0.0 ? s.solver.fixed_step : interval / 20.0;
+    const double steps = std::max(1.0, std::ceil(interval / requested - 1e-9)) * intervals;
+    if (steps > kMaxFixedSteps) {
+      t.fail(t.has("step") ? "step" : "sample_rate",
+             fmt::format("{:.3g} RK4 steps over {:.4g} s is more than the {:.0e} Raceway takes in "
+                         "one run",
+                         steps, s.duration, kMaxFixedSteps),
+             fmt::format("a step ≥ {:.3g} s (duration / {:.0e}), or a shorter duration",
+                         s.duration / kMaxFixedSteps, kMaxFixedSteps));
+    }
   }
   s.solver.runaway_displacement =
       t.quantity_or("runaway_displacement", Dimension::length, s.solver.runaway_displacement);
@@ -599,14 +657,26 @@ Case read_case_text(const std::string& text, const std::string& origin,
     body.damping_reference = target;
   }
 
+  std::set<std::string> connector_names;  // one namespace: they name results channels
   for (TableReader& t : root.table_list("connector")) {
     const std::string type =
         t.choice("type", {"bearing", "spring_damper", "gap", "preload_spring", "maxwell"});
+    const std::size_t gaps_before = system.gaps.size();
     if (type == "bearing") read_bearing_connector(t, bodies, system);
     if (type == "maxwell") read_maxwell_connector(t, bodies, system);
     if (type == "spring_damper") read_spring_connector(t, bodies, system, false);
     if (type == "preload_spring") read_spring_connector(t, bodies, system, true);
     if (type == "gap") read_gap_connector(t, bodies, system);
+    // (a two-sided gap is two model gaps, NAME and NAME_negative: NAME is the user's)
+    const std::string& name =
+        type == "bearing"   ? system.bearings.back().name
+        : type == "maxwell" ? system.maxwells.back().name
+        : type == "gap"     ? system.gaps[gaps_before].name
+                            : system.springs.back().name;
+    if (!connector_names.insert(name).second) {
+      t.fail("name", "a connector named \"" + name + "\" already exists (names must be unique)",
+             "a unique connector name");
+    }
   }
   for (TableReader& t : root.table_list("load")) read_load(t, bodies, system);
 
@@ -632,6 +702,19 @@ Case read_case_text(const std::string& text, const std::string& origin,
   } catch (const std::invalid_argument& error) {
     throw InputError({origin, 0}, "body", "", error.what(), "mass (and diametral_inertia) > 0");
   }
+  // Nothing free to move: refused here, before the integrator is handed an empty state (issue
+  // 17 finding 1: SUNDIALS crashed on a zero-length vector).
+  if (system.state_size() == 0) {
+    for (TableReader& t : body_tables) {
+      if (t.optional_string_list("dofs").value_or(std::vector<std::string>{"x"}).empty()) {
+        t.fail("dofs", "the case has no free degree of freedom: nothing to simulate",
+               "at least one DOF of a rigid body, e.g. dofs = [\"x\", \"y\"]");
+      }
+    }
+    throw InputError({origin, 0}, "body", "",
+                     "the case has no free degree of freedom: nothing to simulate",
+                     "a rigid [[body]] with dofs = [\"x\", ...]");
+  }
   result.initial_offset.assign(static_cast<size_t>(system.dof_count), 0.0);
   result.initial_velocity.assign(static_cast<size_t>(system.dof_count), 0.0);
   for (size_t b = 0; b < system.bodies.size(); ++b) {
@@ -643,6 +726,14 @@ Case read_case_text(const std::string& text, const std::string& origin,
     }
   }
   return result;
+}
+
+std::vector<std::string> input_files(const Case& c) {
+  std::vector<std::string> files{c.path};
+  if (c.excitation_input.type == "file" && !c.excitation_input.path.empty()) {
+    files.push_back(c.excitation_input.path);
+  }
+  return files;
 }
 
 Case read_case(const std::string& path, const CaseOverrides& overrides) {

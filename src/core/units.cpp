@@ -3,6 +3,7 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -154,6 +155,15 @@ double parse_quantity(std::string_view text, Dimension expected) {
   if (first != last && *first == '+') ++first;
   double number = 0.0;
   const auto [end, ec] = std::from_chars(first, last, number);
+  if (ec == std::errc::result_out_of_range) {
+    throw std::invalid_argument("'" + std::string(s) +
+                                "': the number is beyond the range of a double (|x| < 1.8e308, "
+                                "and not below 2.2e-308 unless 0)");
+  }
+  if (ec == std::errc() && end != first && !std::isfinite(number)) {
+    // No physical input is infinite or undefined (issue 17 findings 13, 16).
+    throw std::invalid_argument("'" + std::string(s) + "' is not a finite number");
+  }
   if (ec != std::errc() || end == first) {
     throw std::invalid_argument(
         "'" + std::string(s) + "' does not start with a number; write e.g. \"1.5 " +

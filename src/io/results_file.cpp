@@ -13,6 +13,7 @@
 #include <fcntl.h>
 #include <fmt/core.h>
 #include <hdf5.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -28,6 +29,7 @@
 #include <system_error>
 
 #include "raceway/core/error.hpp"
+#include "raceway/io/output_path.hpp"
 
 namespace raceway::io {
 namespace {
@@ -144,12 +146,23 @@ void sync_to_disk(const std::string& path) {
 }
 
 void rename_into_place(const std::string& partial_path, const std::string& path) {
+  require_replaceable(path);  // never rename over a device or a FIFO (issue 17 finding 9)
   std::error_code error;
   fs::rename(partial_path, path, error);
   if (error) {
     throw std::runtime_error(
         fmt::format("{}: cannot rename to {}: {}", partial_path, path, error.message()));
   }
+}
+
+bool is_directory_path(const std::string& path) {
+  struct stat s {};
+  return ::stat(path.c_str(), &s) == 0 && S_ISDIR(s.st_mode);
+}
+
+bool is_regular_or_absent(const std::string& path) {
+  struct stat s {};
+  return ::stat(path.c_str(), &s) != 0 || S_ISREG(s.st_mode);
 }
 
 // A missing directory is the common mistake ("-o out/run1.h5" before mkdir out); say so plainly
@@ -568,8 +581,8 @@ class CsvSink final : public Sink {
  public:
   CsvSink(const std::string& path, const std::string& partial_path,
           const std::vector<Channel>& channels, const RunMetadata& metadata, std::size_t chunk_rows,
-          bool float32)
-      : partial_path_(partial_path), chunk_rows_(chunk_rows), float32_(float32) {
+          bool float32, bool through)
+      : partial_path_(partial_path), chunk_rows_(chunk_rows), float32_(float32), through_(through) {
     file_.reset(std::fopen(partial_path.c_str(), "wb"));
     if (file_ == nullptr) {
       throw InputError(
@@ -647,7 +660,8 @@ class CsvSink final : public Sink {
     write(trailer);
     flush_to_os();
     // Sync here, through the open stream; the generic sync_to_disk is for HDF5.
-    if (::fsync(::fileno(file_.get())) != 0) fail("sync failed");
+    // (not through a device or FIFO, which cannot sync: EINVAL)
+    if (!through_ && ::fsync(::fileno(file_.get())) != 0) fail("sync failed");
     // fclose reports write errors deferred by the C library, so its result counts.
     if (std::fclose(file_.release()) != 0) fail("cannot close");
   }
@@ -687,6 +701,7 @@ class CsvSink final : public Sink {
   std::string partial_path_;
   std::size_t chunk_rows_;
   bool float32_;
+  bool through_;  // writing a character device or FIFO in place
   // Closed by the handle if the constructor throws after fopen (the destructor would not run).
   struct FileCloser {
     void operator()(std::FILE* file) const { std::fclose(file); }
@@ -712,6 +727,9 @@ class ResultsWriter::Impl {
   std::size_t rows = 0;
   bool finished = false;
   bool failed = false;  // an I/O error left the file in an unknown state
+  /// CSV to an existing character device or FIFO (/dev/stdout, /dev/null): written in place,
+  /// so partial_path == path, and nothing is renamed or removed.
+  bool through = false;
   std::unique_ptr<Sink> sink;
 };
 
@@ -736,6 +754,19 @@ ResultsWriter::ResultsWriter(std::string path, std::vector<Channel> channels, Ru
   impl_->partial_path = impl_->path + ".partial";
   impl_->format = format;
   impl_->channel_count = channels.size();
+  // Outputs never replace special files (issue 17 finding 9): HDF5 needs a regular file; CSV
+  // writes a character device or FIFO in place.
+  if (is_directory_path(impl_->path)) {
+    throw InputError({impl_->path, 0}, "", "", "cannot create results file: is a directory");
+  }
+  if (format == ResultsFormat::csv && writes_through(impl_->path)) {
+    impl_->through = true;
+    impl_->partial_path = impl_->path;
+  } else if (!is_regular_or_absent(impl_->path)) {
+    throw InputError({impl_->path, 0}, "", "",
+                     "cannot create results file: exists and is not a regular file (an HDF5 "
+                     "results file must be a regular file)");
+  }
   require_directory_of(impl_->path, impl_->partial_path);
   try {
     if (format == ResultsFormat::hdf5) {
@@ -743,14 +774,14 @@ ResultsWriter::ResultsWriter(std::string path, std::vector<Channel> channels, Ru
                                                chunk_rows, storage);
     } else {
       impl_->sink = std::make_unique<CsvSink>(impl_->path, impl_->partial_path, channels, metadata,
-                                              chunk_rows, storage.float32);
+                                              chunk_rows, storage.float32, impl_->through);
     }
   } catch (const InputError&) {
     throw;  // nothing was created
   } catch (...) {
     // The sink's members closed the file while unwinding; the destructor will not run.
     std::error_code ignored;
-    fs::remove(impl_->partial_path, ignored);
+    if (!impl_->through) fs::remove(impl_->partial_path, ignored);
     throw;
   }
 }
@@ -759,7 +790,7 @@ ResultsWriter::~ResultsWriter() {
   if (impl_ == nullptr || impl_->finished || impl_->sink == nullptr) return;
   impl_->sink->abandon();
   std::error_code ignored;
-  fs::remove(impl_->partial_path, ignored);
+  if (!impl_->through) fs::remove(impl_->partial_path, ignored);
 }
 
 std::size_t ResultsWriter::channel_count() const {
@@ -815,7 +846,7 @@ void ResultsWriter::finish(bool complete, const std::string& status_message) {
   try {
     impl_->sink->close(complete, status_message);
     if (impl_->format == ResultsFormat::hdf5) sync_to_disk(impl_->partial_path);
-    rename_into_place(impl_->partial_path, impl_->path);
+    if (!impl_->through) rename_into_place(impl_->partial_path, impl_->path);
   } catch (...) {
     impl_->failed = true;
     throw;

@@ -283,6 +283,11 @@ const char* method_name(Method method) {
 Outcome integrate(const model::System& system, model::SystemData& data, std::vector<double> y0,
                   double t0, double duration, double output_interval, const Options& options,
                   const Observer& observe) {
+  if (y0.empty()) {  // SUNDIALS crashes on a zero-length vector (issue 17 finding 1)
+    Outcome outcome;
+    outcome.message = "the system has no free degree of freedom: nothing to integrate";
+    return outcome;
+  }
   if (options.method == Method::rk4) {
     return integrate_rk4(system, data, std::move(y0), t0, duration, output_interval, options,
                          observe);
@@ -359,6 +364,10 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
   };
   const bool cvode = options.method == Method::cvode_bdf;
   const bool implicit = options.method == Method::arkode_implicit;
+  // Each evolve call returns after at most block_steps steps (…_TOO_MUCH_WORK), so that a
+  // collapsing step size is seen within a block; the call then continues where it stopped
+  // (the same steps as one long call). Output intervals of fewer steps never see a block end.
+  const long block_steps = std::max(1L, std::min(options.collapse_steps, options.max_steps));
   if (cvode) {
     memory = CVodeCreate(CV_BDF, *context);
     flag = CVodeInit(memory, rhs_callback, t0, y.get());
@@ -368,7 +377,7 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
       flag = vibration ? CVodeWFtolerances(memory, vibration_weights)
                        : CVodeSVtolerances(memory, options.relative_tolerance, tolerance.get());
     }
-    if (flag == 0) flag = CVodeSetMaxNumSteps(memory, options.max_steps);
+    if (flag == 0) flag = CVodeSetMaxNumSteps(memory, block_steps);
   } else if (implicit) {
     memory = ARKStepCreate(nullptr, rhs_callback, t0, y.get(), *context);
     flag = ARKStepSetUserData(memory, &problem);
@@ -377,7 +386,7 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
       flag = vibration ? ARKStepWFtolerances(memory, vibration_weights)
                        : ARKStepSVtolerances(memory, options.relative_tolerance, tolerance.get());
     }
-    if (flag == 0) flag = ARKStepSetMaxNumSteps(memory, options.max_steps);
+    if (flag == 0) flag = ARKStepSetMaxNumSteps(memory, block_steps);
   } else {
     memory = ERKStepCreate(rhs_callback, t0, y.get(), *context);
     flag = ERKStepSetUserData(memory, &problem);
@@ -393,7 +402,7 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
                                                                     : ARKODE_FEHLBERG_13_7_8;
       flag = ERKStepSetTableNum(memory, table);
     }
-    if (flag == 0) flag = ERKStepSetMaxNumSteps(memory, options.max_steps);
+    if (flag == 0) flag = ERKStepSetMaxNumSteps(memory, block_steps);
     if (flag == 0) flag = ERKStepSetInterpolantType(memory, ARK_INTERP_LAGRANGE);
     if (flag == 0) flag = ERKStepSetInterpolantDegree(memory, kOutputInterpolantDegree);
   }
@@ -430,18 +439,63 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
   for (long k = 1; k <= outputs && keep_going; ++k) {
     const double t_out = t0 + static_cast<double>(k) * output_interval;
     double t_reached = t0;
-    if (cvode) {
-      flag = CVode(memory, t_out, y.get(), &t_reached, CV_NORMAL);
-    } else if (implicit) {
-      flag = ARKStepEvolve(memory, t_out, y.get(), &t_reached, ARK_NORMAL);
-    } else {
-      flag = ERKStepEvolve(memory, t_out, y.get(), &t_reached, ARK_NORMAL);
+    long interval_steps = 0;  // steps towards t_out so far
+    std::string collapse;
+    for (;;) {
+      double block_start = 0.0;
+      if (cvode) {
+        CVodeGetCurrentTime(memory, &block_start);
+        flag = CVode(memory, t_out, y.get(), &t_reached, CV_NORMAL);
+      } else if (implicit) {
+        ARKStepGetCurrentTime(memory, &block_start);
+        flag = ARKStepEvolve(memory, t_out, y.get(), &t_reached, ARK_NORMAL);
+      } else {
+        ERKStepGetCurrentTime(memory, &block_start);
+        flag = ERKStepEvolve(memory, t_out, y.get(), &t_reached, ARK_NORMAL);
+      }
+      const bool block_end = cvode ? flag == CV_TOO_MUCH_WORK : flag == ARK_TOO_MUCH_WORK;
+      if (!block_end) break;
+      interval_steps += block_steps;
+      double now = 0.0, step = 0.0;
+      if (cvode) {
+        CVodeGetCurrentTime(memory, &now);
+        CVodeGetCurrentStep(memory, &step);
+      } else if (implicit) {
+        ARKStepGetCurrentTime(memory, &now);
+        ARKStepGetCurrentStep(memory, &step);
+      } else {
+        ERKStepGetCurrentTime(memory, &now);
+        ERKStepGetCurrentStep(memory, &step);
+      }
+      const double small = options.collapse_fraction * output_interval;
+      if (block_steps >= options.collapse_steps && now - block_start < small * double(block_steps) &&
+          std::abs(step) < small) {
+        t_reached = now;
+        collapse = fmt::format(
+            "the step size collapsed: {} steps in a row averaged {:.3g} s (now {:.3g} s), below "
+            "{:.0e} of the output interval ({:.3g} s)",
+            block_steps, (now - block_start) / double(block_steps), std::abs(step),
+            options.collapse_fraction, output_interval);
+        break;
+      }
+      if (interval_steps >= options.max_steps) break;  // flag: too much work
+      problem.last_error.clear();
+    }
+    // Stiff systems are what stalls an explicit method; the implicit ones have no cheaper cure
+    // than a less extreme case.
+    const char* hint = options.method == Method::arkode_explicit || options.method == Method::rk4
+                           ? " (the case is stiff for an explicit method: try integrator = "
+                             "\"cvode\", or check for extreme stiffness, damping or mass values)"
+                           : " (check the case for extreme stiffness, damping or mass values)";
+    if (!collapse.empty()) {
+      outcome.message = fmt::format("stopped at t = {:.6g} s: {}{}", t_reached, collapse, hint);
+      break;
     }
     if (flag < 0) {
       outcome.message =
-          fmt::format("stopped at t = {:.6g} s: the integrator failed ({}){}{}", t_reached,
+          fmt::format("stopped at t = {:.6g} s: the integrator failed ({}){}{}{}", t_reached,
                       cvode ? CVodeGetReturnFlagName(flag) : ERKStepGetReturnFlagName(flag),
-                      problem.last_error.empty() ? "" : " — ", problem.last_error);
+                      problem.last_error.empty() ? "" : " — ", problem.last_error, hint);
       break;
     }
     std::copy(y_data, y_data + size, state.begin());

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "raceway/core/error.hpp"
+#include "raceway/io/output_path.hpp"
 
 namespace raceway::sweep {
 namespace {
@@ -382,6 +383,7 @@ void write_dataset(const config::SweepPlan& plan,
   }
   // fsync before rename: after a crash the name must never point at a file without its data.
   fsync_path(partial, false);
+  io::require_replaceable(path);  // never rename over a device or FIFO (issue 17 finding 9)
   std::error_code error;
   fs::rename(partial, path, error);
   if (error) {

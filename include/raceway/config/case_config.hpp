@@ -95,6 +95,10 @@ struct CaseOverrides {
 
 Case read_case(const std::string& path, const CaseOverrides& overrides = {});
 
+/// Every file a case reads: the case file itself (its path as given) and a measured excitation
+/// record. Outputs must not overwrite any of them (io::check_output_path).
+std::vector<std::string> input_files(const Case& c);
+
 /// The case as Raceway understood it, as a case file in SI units: defaults filled in, catalogue
 /// bearings written out with their source, preloads as the axial offsets they resolve to, random
 /// waviness as its drawn orders and phases, measured records by absolute path. Stored in every

@@ -65,7 +65,13 @@ struct Options {
   /// velocities zeroed.
   std::vector<double> reference_state;
   double fixed_step = 0.0;  ///< RK4 step [s]; 0 = output interval / 20
-  long max_steps = 100000000;
+  long max_steps = 100000000;  ///< per output interval
+  /// Step-size collapse (issue 17): a run whose steps stay below collapse_fraction × the output
+  /// interval for collapse_steps consecutive steps (checked as the mean over each block of
+  /// collapse_steps steps, and the step in force at its end) stops with a message, instead of
+  /// spinning for hours in a case too stiff for its method.
+  long collapse_steps = 1000;
+  double collapse_fraction = 1e-6;
   /// A displacement beyond this is a runaway (e.g. the shaft left its bearings) [m].
   double runaway_displacement = 0.1;
 };
