@@ -143,8 +143,7 @@ void run_orders(const Options& o, const io::SampledSignal& input) {
           command_line, "--samples-per-rev", std::to_string(o.samples_per_revolution),
           fmt::format("{:.4g} revolutions x {} samples per revolution = {:.3g} resampled samples, "
                       "more than the limit of {:.3g} (16 x the record's {} samples, at least 2^24)",
-                      revolutions, o.samples_per_revolution, resampled, limit,
-                      input.values.size()),
+                      revolutions, o.samples_per_revolution, resampled, limit, input.values.size()),
           fmt::format("at most {:.0f} samples per revolution for this record",
                       std::floor(limit / std::max(revolutions, 1e-300))));
     }

@@ -1,9 +1,12 @@
 // `raceway sweep SWEEP.toml -o dataset.h5 [--jobs N] [--restart] [--quiet] [--json]`: run every
 // case of a parameter sweep (docs/sweep.md) on all local cores, into one resumable HDF5 dataset.
 #include <fmt/core.h>
+#include <sys/statvfs.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -37,6 +40,36 @@ sweep::SweepSummary run_sweep(const config::SweepPlan& plan, const std::string& 
 #endif
   return sweep::run_local(plan, output, options);
   // ----------------------------------------------------------------------------------------
+}
+
+}  // namespace
+
+namespace {
+
+// The dataset must fit on the disk of -o (issue 17 finding 6), estimated before any case runs:
+// per case its text, outputs and parameters, and its recorded signals (8 bytes a sample).
+void check_dataset_fits(const config::SweepPlan& plan, const std::string& output) {
+  const double per_case =
+      static_cast<double>(plan.base_text.size()) + 256.0 +
+      8.0 * static_cast<double>(plan.outputs.size() + plan.parameters.size()) +
+      8.0 * static_cast<double>(plan.record.size()) * static_cast<double>(plan.record_samples);
+  const double needed = per_case * static_cast<double>(plan.case_count);
+  std::filesystem::path directory = std::filesystem::path(output).parent_path();
+  if (directory.empty()) directory = ".";
+  struct statvfs disk {};
+  if (::statvfs(directory.c_str(), &disk) != 0) return;  // the writer reports a missing directory
+  std::error_code ignored;
+  const auto partial = std::filesystem::file_size(output + ".partial", ignored);
+  const double available = static_cast<double>(disk.f_bavail) * static_cast<double>(disk.f_frsize) +
+                           (ignored ? 0.0 : static_cast<double>(partial));
+  if (needed > available) {
+    throw InputError(
+        {"<command line>", 0}, "-o", output,
+        fmt::format("the dataset of {} cases needs about {:.3g} GB, more than the "
+                    "{:.3g} GB free in {}",
+                    plan.case_count, needed / 1e9, available / 1e9, directory.string()),
+        "a disk with more space, fewer cases, or fewer [sweep.record] signals");
+  }
 }
 
 }  // namespace
@@ -76,6 +109,7 @@ void add_sweep_command(CLI::App& app) {
       inputs.push_back(f);
     }
     io::check_output_path(o.output, io::OutputKind::hdf5, inputs);
+    check_dataset_fits(plan, o.output);
     sweep::SweepOptions options;
     options.jobs =
         o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

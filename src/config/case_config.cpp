@@ -219,8 +219,7 @@ void read_simulation(TableReader& root, SimulationSettings& s, const CaseOverrid
     fail_samples(fmt::format("the last sample at {:.4g} s leaves {:.3g} % of the {:.4g} s "
                              "duration unsimulated",
                              intervals / s.sample_rate,
-                             100.0 * (1.0 - intervals / (s.sample_rate * s.duration)),
-                             s.duration),
+                             100.0 * (1.0 - intervals / (s.sample_rate * s.duration)), s.duration),
                  "a duration that is (close to) a whole number of output intervals, or a "
                  "higher sample_rate");
   }
@@ -668,11 +667,10 @@ Case read_case_text(const std::string& text, const std::string& origin,
     if (type == "preload_spring") read_spring_connector(t, bodies, system, true);
     if (type == "gap") read_gap_connector(t, bodies, system);
     // (a two-sided gap is two model gaps, NAME and NAME_negative: NAME is the user's)
-    const std::string& name =
-        type == "bearing"   ? system.bearings.back().name
-        : type == "maxwell" ? system.maxwells.back().name
-        : type == "gap"     ? system.gaps[gaps_before].name
-                            : system.springs.back().name;
+    const std::string& name = type == "bearing"   ? system.bearings.back().name
+                              : type == "maxwell" ? system.maxwells.back().name
+                              : type == "gap"     ? system.gaps[gaps_before].name
+                                                  : system.springs.back().name;
     if (!connector_names.insert(name).second) {
       t.fail("name", "a connector named \"" + name + "\" already exists (names must be unique)",
              "a unique connector name");

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 #include <fnmatch.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
@@ -391,6 +392,29 @@ namespace {
 // Case `index`: the base case with that case's axis values written over it (`axis_values[a]` are
 // the values of plan.axes[a], as TOML).
 // `key_lines` are the lines of the axes' keys in the sweep file, for messages.
+// Bounds before work (issue 17 finding 6: 1e7 cases took 2.95 GB in 60 s, silently): the case
+// list (each case's text, its values and parameter texts) must fit in half of this machine's
+// memory. Estimated from the base text, linear in the case count, before anything is built.
+void check_case_list_fits(TableReader& r, std::string_view key, std::size_t cases,
+                          std::size_t base_size, std::size_t axes) {
+  const double per_case = static_cast<double>(base_size) + 256.0 + 96.0 * static_cast<double>(axes);
+  const double needed = per_case * static_cast<double>(cases);
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long page_size = ::sysconf(_SC_PAGESIZE);
+  const double budget = pages > 0 && page_size > 0
+                            ? 0.5 * static_cast<double>(pages) * static_cast<double>(page_size)
+                            : 8e9;
+  if (needed > budget) {
+    r.fail(key,
+           fmt::format("{} cases need about {:.3g} GB for their case list ({:.0f} bytes each), "
+                       "more than half of this machine's memory ({:.3g} GB)",
+                       cases, needed / 1e9, per_case, 2.0 * budget / 1e9),
+           fmt::format("at most about {:.0f} cases per sweep file here: lower a count, or split "
+                       "the sweep into several files",
+                       std::floor(budget / per_case)));
+  }
+}
+
 std::string build_case_text(const SweepPlan& plan, const toml::table& base,
                             const std::vector<toml::array>& axis_values,
                             const std::vector<int>& key_lines, std::size_t index) {
@@ -504,6 +528,8 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
     } else {
       const RangeSpec range = read_range(r, raw, kind);
       const std::size_t n = range.count;
+      // every case holds one of these values: bound the list before generating them
+      check_case_list_fits(r, kind, n, plan.base_text.size(), a + 1);
       const double from = range.from.number, to = range.to.number;
       if (kind == "linspace" || kind == "logspace") {
         for (std::size_t k = 0; k < n; ++k) {
@@ -600,6 +626,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
       plan.case_count *= n;
     }
   }
+  check_case_list_fits(sweep, "axis", plan.case_count, plan.base_text.size(), plan.axes.size());
   plan.value_index.assign(plan.case_count, std::vector<std::size_t>(plan.axes.size(), 0));
   for (std::size_t i = 0; i < plan.case_count; ++i) {
     std::size_t rest = i;

@@ -42,11 +42,11 @@ void check_output_path(const std::string& path, OutputKind kind,
   struct stat s {};
   if (::stat(path.c_str(), &s) != 0) return;  // a new file (its directory is checked later)
   if (S_ISDIR(s.st_mode)) {
-    throw InputError(where, option, path, "is an existing directory",
-                     "a file name, e.g. " + (path.empty() || path.back() == '/'
-                                                 ? path + "results"
-                                                 : path + "/results") +
-                         (kind == OutputKind::hdf5 ? ".h5" : ".csv"));
+    throw InputError(
+        where, option, path, "is an existing directory",
+        "a file name, e.g. " +
+            (path.empty() || path.back() == '/' ? path + "results" : path + "/results") +
+            (kind == OutputKind::hdf5 ? ".h5" : ".csv"));
   }
   if (S_ISREG(s.st_mode)) return;
   if (kind == OutputKind::text && (S_ISCHR(s.st_mode) || S_ISFIFO(s.st_mode))) return;

@@ -180,6 +180,17 @@ void require_directory_of(const std::string& path, const std::string& partial_pa
 // ---------------------------------------------------------------------------------------------
 // HDF5 helpers
 
+// After a write error (disk full) HDF5 cannot close the file: H5Dclose fails half-way, and the
+// library's own clean-up at exit (H5_term_library → H5F__close_cb) then crashed the process
+// with SIGSEGV after the error had been reported (issue 17 finding 2). Every file Raceway
+// opens is closed by its handle; the library's exit-time pass only ever meets a file that
+// could not be closed, whose .partial is deleted anyway. So it is switched off, before the
+// first HDF5 call (a static initializer runs before main).
+[[maybe_unused]] const bool kNoHdf5AtExit = [] {
+  H5dont_atexit();
+  return true;
+}();
+
 // Switches HDF5's automatic error printing off for the lifetime of the guard.
 class QuietHdf5Errors {
  public:

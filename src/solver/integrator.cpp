@@ -468,8 +468,8 @@ Outcome integrate(const model::System& system, model::SystemData& data, std::vec
         ERKStepGetCurrentStep(memory, &step);
       }
       const double small = options.collapse_fraction * output_interval;
-      if (block_steps >= options.collapse_steps && now - block_start < small * double(block_steps) &&
-          std::abs(step) < small) {
+      if (block_steps >= options.collapse_steps &&
+          now - block_start < small * double(block_steps) && std::abs(step) < small) {
         t_reached = now;
         collapse = fmt::format(
             "the step size collapsed: {} steps in a row averaged {:.3g} s (now {:.3g} s), below "

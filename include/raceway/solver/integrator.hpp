@@ -64,7 +64,7 @@ struct Options {
   /// Reference state r (2n + m) of vibration control; empty = the initial state y0 with its
   /// velocities zeroed.
   std::vector<double> reference_state;
-  double fixed_step = 0.0;  ///< RK4 step [s]; 0 = output interval / 20
+  double fixed_step = 0.0;     ///< RK4 step [s]; 0 = output interval / 20
   long max_steps = 100000000;  ///< per output interval
   /// Step-size collapse (issue 17): a run whose steps stay below collapse_fraction × the output
   /// interval for collapse_steps consecutive steps (checked as the mean over each block of
