@@ -17,6 +17,7 @@
 
 #include "app/cli_runner.hpp"
 #include "raceway/config/case_config.hpp"
+#include "raceway/config/sweep_file.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/core/units.hpp"
 #include "raceway/io/output_path.hpp"
@@ -251,6 +252,103 @@ TEST(HostileInput, CommandsRefuseToOverwriteInputs) {
   struct stat st {};
   ASSERT_EQ(::stat("/dev/null", &st), 0);
   EXPECT_TRUE(S_ISCHR(st.st_mode));
+}
+
+// Finding 8 for files the case reads (an excitation record), and for analyze; finding 7.
+TEST(HostileInput, ExcitationRecordAndAnalyzedFileAreNeverOutputs) {
+  test::ScratchDirectory dir;
+  const std::string record = dir.file("base.csv");
+  {
+    std::ofstream out(record);
+    out << "time [s],acceleration [g],speed [rpm]\n";
+    for (int i = 0; i < 1000; ++i) {
+      out << i * 1e-4 << "," << std::sin(2.0 * 3.14159265358979 * 200.0 * i * 1e-4) << ",600\n";
+    }
+  }
+  const auto before = std::filesystem::file_size(record);
+  const std::string c = dir.file("shaker.toml");
+  write(c, R"([simulation]
+duration = "0.05 s"
+sample_rate = "10 kHz"
+[[body]]
+name = "housing"
+type = "base"
+[[body]]
+name = "mass"
+dofs = ["z"]
+mass = "1 kg"
+[[connector]]
+type = "spring_damper"
+between = ["mass", "housing"]
+dofs = ["z"]
+stiffness = "1e5 N/m"
+damping = "10 N*s/m"
+[excitation]
+type = "file"
+path = "base.csv"
+column = "acceleration"
+direction = "z"
+)");
+  const auto r = run_cli("run '" + c + "' -o '" + record + "' --csv --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("base.csv"), std::string::npos) << r.err;
+  EXPECT_EQ(std::filesystem::file_size(record), before);
+  const auto a = run_cli("analyze '" + record + "' --signal acceleration -o '" + record + "'");
+  EXPECT_EQ(a.exit_code, 2) << a.err;
+  EXPECT_EQ(std::filesystem::file_size(record), before);
+  // 1e8 samples per revolution of a 1000-sample record: refused before resampling (was 14 GB).
+  const auto orders = run_cli("analyze '" + record +
+                              "' --signal acceleration --orders --speed '600 rpm' "
+                              "--samples-per-rev 100000000");
+  EXPECT_EQ(orders.exit_code, 2) << orders.err;
+  EXPECT_NE(orders.err.find("--samples-per-rev"), std::string::npos) << orders.err;
+}
+
+// Findings 6, 8 for sweeps: the sweep file and its base case are never outputs; a case list
+// that cannot fit is refused at once (rc 2), over generated counts in process.
+TEST(HostileInput, SweepBoundsAndInputs) {
+  test::ScratchDirectory dir;
+  const std::string base = dir.file("base.toml");
+  write(base, spring_case("1e4 N/m"));
+  const std::string sweep = dir.file("s.toml");
+  const auto sweep_text = [](const std::string& count) {
+    return "[sweep]\nbase = \"base.toml\"\n[[sweep.axis]]\nkey = \"body[0].mass\"\n"
+           "linspace = [\"1 kg\", \"2 kg\", " +
+           count + "]\n[[sweep.output]]\ntype = \"rms\"\nsignal = \"mass.x\"\n";
+  };
+  write(sweep, sweep_text("2"));
+  const auto base_before = std::filesystem::file_size(base);
+  EXPECT_EQ(run_cli("sweep '" + sweep + "' -o '" + sweep + "' --quiet").exit_code, 2);
+  EXPECT_EQ(run_cli("sweep '" + sweep + "' -o '" + base + "' --quiet").exit_code, 2);
+  EXPECT_EQ(std::filesystem::file_size(base), base_before);
+  // The reported 1e7-case linspace, of a base case padded to 64 kB: 640 GB of case list.
+  write(base, spring_case("1e4 N/m") + "#" + std::string(65536, 'x') + "\n");
+  write(sweep, sweep_text("10000000"));
+  const auto huge = run_cli("sweep '" + sweep + "' -o '" + dir.file("d.h5") + "' --quiet");
+  EXPECT_EQ(huge.exit_code, 2) << huge.err;
+  EXPECT_NE(huge.err.find("memory"), std::string::npos) << huge.err;
+  write(base, spring_case("1e4 N/m"));
+  // Grids whose product is beyond any memory (4 axes of 100..1000 values): refused before any
+  // case text is built, by the case-list bound or the case-count limit.
+  std::mt19937_64 rng(6);
+  for (int i = 0; i < 1000; ++i) {
+    std::string text = sweep_text(std::to_string(100 + rng() % 900));
+    for (const char* key :
+         {"body[0].damping", "connector[spring].stiffness", "connector[spring].damping"}) {
+      text += std::string("[[sweep.axis]]\nkey = \"") + key + "\"\nlinspace = [1, 2, " +
+              std::to_string(100 + rng() % 900) + "]\n";
+    }
+    try {
+      (void)config::read_sweep_text(
+          text, sweep, [](const config::Case&) { return std::vector<config::RecordedSignal>{}; });
+      FAIL() << text;
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_TRUE(m.find("memory") != std::string::npos ||
+                  m.find("too many cases") != std::string::npos)
+          << m;
+    }
+  }
 }
 
 // Finding 2: disk full (a file-size limit: EFBIG) exits 4 with the message, never SIGSEGV.
