@@ -106,6 +106,34 @@ TEST(HostileInput, StepSizeCollapseStopsWithHint) {
   }
 }
 
+// The blocks of 1000 steps that watch for a collapse leave the integration as it was: an output
+// interval of ~5000 steps (k = 1e17 N/m on 1 kg) gives the same bits as one call per output.
+TEST(HostileInput, CollapseWatchKeepsTheSameSteps) {
+  const config::Case c = config::read_case_text(spring_case("1e17 N/m"), "stiff.toml");
+  for (const solver::Method method : {solver::Method::arkode_explicit, solver::Method::cvode_bdf}) {
+    std::vector<std::vector<double>> rows[2];
+    for (int pass = 0; pass < 2; ++pass) {
+      solver::Options options = c.simulation.solver;
+      options.method = method;
+      if (pass == 1) options.collapse_steps = options.max_steps;  // one call per output
+      model::SystemData data = model::make_data(c.system);
+      std::vector<double> y0(static_cast<size_t>(c.system.state_size()), 0.0);
+      y0[0] = 1e-6;
+      const auto outcome = solver::integrate(c.system, data, y0, 0.0, 1e-4, 5e-5, options,
+                                             [&](double, const std::vector<double>& y) {
+                                               rows[pass].push_back(y);
+                                               return true;
+                                             });
+      ASSERT_TRUE(outcome.complete) << outcome.message;
+      if (method == solver::Method::arkode_explicit) {
+        EXPECT_GT(outcome.statistics.steps, 4000);
+      }
+    }
+    ASSERT_EQ(rows[0].size(), rows[1].size());
+    for (std::size_t i = 0; i < rows[0].size(); ++i) EXPECT_EQ(rows[0][i], rows[1][i]) << i;
+  }
+}
+
 // Findings 5, 12, 16: bounds on samples and RK4 steps, checked before any work, blaming the
 // override that set them; 1000 generated (duration, rate, step) triples.
 TEST(HostileInput, SampleAndStepBoundsOverGeneratedInputs) {
