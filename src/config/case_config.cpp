@@ -454,6 +454,10 @@ void read_spring_connector(TableReader& t, const BodyIndex& bodies, model::Syste
     read_spring_friction(t, s, {2});
   } else {
     const std::vector<int> dofs = read_dofs(t, "dofs", true);
+    if (dofs.empty()) {  // it would act on nothing, silently
+      t.fail("dofs", "a spring_damper acting on no degree of freedom does nothing",
+             std::string("a non-empty list of ") + kDofChoices);
+    }
     const double k = optional_non_negative(t, "stiffness", Dimension::stiffness);
     const double c = optional_non_negative(t, "damping", Dimension::damping);
     const double p = t.quantity_or("preload", Dimension::force, 0.0);

@@ -61,5 +61,19 @@ TEST(MaxwellConfig, NoDofIsRejectedNotIgnored) {
   }
 }
 
+// The same for the parallel spring_damper of the mount (it used to act on nothing, silently).
+TEST(MaxwellConfig, SpringDamperWithNoDofIsRejectedNotIgnored) {
+  std::string text = mount_text();
+  const std::size_t spring = text.find("type = \"spring_damper\"");
+  text.replace(text.find("dofs = [\"z\"]", spring), 12, "dofs = []");
+  try {
+    read_case_text(text, "mount.toml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "connector[0].dofs");
+    EXPECT_NE(e.problem().find("does nothing"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace raceway::config
