@@ -55,7 +55,40 @@ struct Options {
   bool squared = false;
   bool json = false;
   std::string output;
+  std::string from;  ///< --from: window start, time since the first sample
+  std::string to;    ///< --to: window end
 };
+
+// The samples of [--from, --to] (time since the record's first sample, both ends included), or
+// the whole record. InputError naming the option for a window outside the record or too short.
+void apply_window(const Options& o, io::SampledSignal& signal) {
+  if (o.from.empty() && o.to.empty()) return;
+  const double fs = signal.sample_rate;
+  const double length = static_cast<double>(signal.values.size() - 1) / fs;  // [s]
+  const double from =
+      o.from.empty() ? 0.0 : parse_option_quantity(o.from, units::Dimension::time, "--from");
+  const double to =
+      o.to.empty() ? length : parse_option_quantity(o.to, units::Dimension::time, "--to");
+  const std::string valid = fmt::format(
+      "0 <= --from < --to <= {:.6g} s (the record's length), at least 2 samples apart", length);
+  if (!(from >= 0.0) || !(from < length)) {
+    throw InputError(command_line, "--from", "\"" + o.from + "\"", "outside the record", valid);
+  }
+  if (!(to > from) || !(to <= length * (1.0 + 1e-12))) {
+    throw InputError(command_line, "--to", "\"" + o.to + "\"",
+                     to <= from ? "not after --from" : "beyond the record", valid);
+  }
+  // Samples at i/fs within [from, to], with a rounding margin of 1e-9 sample.
+  const auto first = static_cast<std::size_t>(std::ceil(from * fs - 1e-9));
+  const auto last =
+      std::min(signal.values.size() - 1, static_cast<std::size_t>(std::floor(to * fs + 1e-9)));
+  if (last < first + 1) {
+    throw InputError(command_line, "--to", "\"" + o.to + "\"",
+                     "the window holds fewer than 2 samples", valid);
+  }
+  signal.values = std::vector<double>(signal.values.begin() + static_cast<long>(first),
+                                      signal.values.begin() + static_cast<long>(last) + 1);
+}
 
 std::ofstream open_output(const std::string& path) {
   std::ofstream out(path);
@@ -100,7 +133,8 @@ void check_segment_length(const Options& o, std::size_t samples) {
 // --speed-unit), else a constant --speed or the file's *RPM scalar.
 std::vector<double> order_speed(const Options& o, const io::SampledSignal& input) {
   if (!o.speed_signal.empty()) {
-    const auto speed = io::read_signal(o.file, o.speed_signal, input.sample_rate);
+    auto speed = io::read_signal(o.file, o.speed_signal, input.sample_rate);
+    apply_window(o, speed);
     const std::string unit = o.speed_unit.empty() ? speed.unit : o.speed_unit;
     if (unit.empty()) {
       throw InputError({o.file, 0}, "--speed-signal", o.speed_signal, "the file gives no unit",
@@ -270,7 +304,8 @@ void run(const Options& o) {
                        "a sample rate > 0, e.g. \"12 kHz\"");
     }
   }
-  const io::SampledSignal input = io::read_signal(o.file, o.signal_name, rate);
+  io::SampledSignal input = io::read_signal(o.file, o.signal_name, rate);
+  apply_window(o, input);
   const double fs = input.sample_rate;
   // Column headers carry the unit when the file gives one (.mat files do not).
   const std::string unit = input.unit;
@@ -307,6 +342,7 @@ void run(const Options& o) {
                       {"sample_rate", fs},
                       {"samples", input.values.size()},
                       {"analysis", o.stats ? "stats" : analysis::analysis_name(kind)}};
+  if (!o.from.empty() || !o.to.empty()) j["window"] = {{"from", o.from}, {"to", o.to}};
   if (o.stats) {
     const auto s = signal::compute_statistics(input.values);
     const auto h = signal::histogram(input.values, o.histogram_bins);
@@ -473,6 +509,9 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_option("--signal", o.signal_name, "Signal (channel, column, variable) name")->required();
   cmd->add_option("--sample-rate", o.sample_rate,
                   "Sample rate, e.g. \"12 kHz\" (default: from the file's time column)");
+  cmd->add_option("--from", o.from,
+                  "Analyse from this time on, e.g. \"0.5 s\" (time since the first sample)");
+  cmd->add_option("--to", o.to, "Analyse up to this time, e.g. \"2 s\" (default: the end)");
   auto* spectrum = cmd->add_flag("--spectrum", o.spectrum, "Amplitude spectrum (default)");
   auto* psd = cmd->add_flag("--psd", o.psd, "Welch power spectral density [unit^2/Hz]");
   auto* envelope = cmd->add_flag("--envelope", o.envelope,

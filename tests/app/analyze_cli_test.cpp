@@ -275,3 +275,52 @@ TEST(AnalyzeCliSelection, MissingSpeedChannelIsExplained) {
 
 }  // namespace
 }  // namespace raceway::test
+
+namespace raceway::test {
+namespace {
+
+// --from/--to analyse a time window of the record (time since its first sample): a 1 kHz CSV
+// whose first second is a sine of amplitude 1 and whose second second one of amplitude 2.
+TEST(AnalyzeCliWindow, StatisticsOfAWindowAreThoseOfItsSamples) {
+  const fs::path path =
+      fs::temp_directory_path() / ("raceway_window_" + std::to_string(::getpid()) + ".csv");
+  {
+    std::ofstream out(path);
+    out.precision(17);
+    out << "t,x [m]\n";
+    for (int i = 0; i < 2000; ++i) {
+      const double t = i / 1000.0;
+      out << t << "," << (i < 1000 ? 1.0 : 2.0) * std::sin(2.0 * std::numbers::pi * 50.0 * t)
+          << "\n";
+    }
+  }
+  const std::string file = "'" + path.string() + "'";
+  const auto rms_of = [&](const std::string& window) {
+    const auto r = run_cli("analyze " + file + " --signal x --stats --json " + window);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    return std::pair{j["statistics"]["rms"].get<double>(), j["samples"].get<std::size_t>()};
+  };
+  // Whole periods in each window: the rms of a sine of amplitude A is A/√2.
+  const auto [first, n_first] = rms_of("--to '0.999 s'");
+  EXPECT_NEAR(first, 1.0 / std::sqrt(2.0), 1e-9);
+  EXPECT_EQ(n_first, 1000u);
+  const auto [second, n_second] = rms_of("--from '1 s'");
+  EXPECT_NEAR(second, 2.0 / std::sqrt(2.0), 1e-9);
+  EXPECT_EQ(n_second, 1000u);
+  for (const std::string& bad :
+       {std::string("--from '3 s'"), std::string("--to '5 s'"),
+        std::string("--from '1 s' --to '0.5 s'"), std::string("--from '1 s' --to '1.0001 s'"),
+        std::string("--from '-1 s'"), std::string("--to '1 m'")}) {
+    const auto r = run_cli("analyze " + file + " --signal x --stats " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+    EXPECT_TRUE(r.err.find("--from") != std::string::npos ||
+                r.err.find("--to") != std::string::npos)
+        << bad << ": " << r.err;
+  }
+  std::error_code ignored;
+  fs::remove(path, ignored);
+}
+
+}  // namespace
+}  // namespace raceway::test
