@@ -582,8 +582,43 @@ json results_metadata(const ReportRecord& record, const ReportLabels& labels) {
   return rows;
 }
 
+void window_results(io::ResultsData& data, const ReportDataOptions& options) {
+  if (!options.from && !options.to) return;
+  const SourceLocation where{"<command line>", 0};
+  if (data.time.size() < 2) {
+    throw InputError(where, "--from/--to", "", "the file has fewer than 2 samples to window");
+  }
+  const double start = data.time.front(), end = data.time.back();
+  const double from = options.from.value_or(start), to = options.to.value_or(end);
+  const std::string valid = fmt::format(
+      "{:.6g} s <= --from < --to <= {:.6g} s (the file's time axis), at least 2 samples", start,
+      end);
+  if (!(from >= start) || !(from < end)) {
+    throw InputError(where, "--from", fmt::format("{:.6g} s", from), "outside the record", valid);
+  }
+  if (!(to > from) || !(to <= end)) {
+    throw InputError(where, "--to", fmt::format("{:.6g} s", to),
+                     to <= from ? "not after --from" : "beyond the record", valid);
+  }
+  const auto first = static_cast<std::size_t>(
+      std::lower_bound(data.time.begin(), data.time.end(), from) - data.time.begin());
+  const auto last = static_cast<std::size_t>(
+      std::upper_bound(data.time.begin(), data.time.end(), to) - data.time.begin());
+  if (last < first + 2) {
+    throw InputError(where, "--to", fmt::format("{:.6g} s", to),
+                     "the window holds fewer than 2 samples", valid);
+  }
+  const auto cut = [&](std::vector<double>& v) {
+    v = std::vector<double>(v.begin() + static_cast<long>(first),
+                            v.begin() + static_cast<long>(last));
+  };
+  cut(data.time);
+  for (auto& values : data.values) cut(values);
+}
+
 json results_report_data(const std::string& path, const ReportDataOptions& options) {
-  const io::ResultsData data = io::read_results(path);
+  io::ResultsData data = io::read_results(path);
+  window_results(data, options);
   const ReportRecord record = report_record(data, options);
   const ReportLabels labels = report_labels(record);
   json figures = json::array();

@@ -15,6 +15,7 @@ void add_report_command(CLI::App& app) {
     std::string input;
     std::string output;
     ReportOptions report;
+    std::string from, to;
     bool json = false;
   };
   static Options o;
@@ -29,8 +30,16 @@ void add_report_command(CLI::App& app) {
                   "is replaced)")
       ->required();
   add_report_options(*cmd, o.report);
+  cmd->add_option("--from", o.from,
+                  "Show the run from this time on, e.g. \"0.5 s\" (the file's time axis)");
+  cmd->add_option("--to", o.to, "Show the run up to this time, e.g. \"2 s\" (default: the end)");
   cmd->add_flag("--json", o.json, "Print the directory and figure list as JSON");
   cmd->callback([] {
+    if (!o.from.empty()) {
+      o.report.data.from = parse_option_quantity(o.from, units::Dimension::time, "--from");
+    }
+    if (!o.to.empty())
+      o.report.data.to = parse_option_quantity(o.to, units::Dimension::time, "--to");
     const ReportResult r = write_report(o.input, o.output, o.report);
     if (o.json) {
       print_json({{"directory", r.directory},

@@ -201,5 +201,34 @@ TEST(ReportSections, NoLabelsSaysWhy) {
   EXPECT_EQ(figure["peaks"][0]["label"], "");
 }
 
+// report --from/--to: only the rows of the window stay, every channel alike; bad windows name
+// the option.
+TEST(ReportWindow, KeepsTheRowsOfTheWindow) {
+  io::ResultsData data = synthetic_run(10000);  // 1 s at 10 kHz
+  const std::vector<double> x = data.values[0];
+  ReportDataOptions window;
+  window.from = 0.25;
+  window.to = 0.5;
+  window_results(data, window);
+  ASSERT_EQ(data.time.size(), 2501u);  // 0.25 s … 0.5 s at 10 kHz, both ends
+  EXPECT_DOUBLE_EQ(data.time.front(), 0.25);
+  EXPECT_DOUBLE_EQ(data.time.back(), 0.5);
+  for (const auto& values : data.values) ASSERT_EQ(values.size(), 2501u);
+  EXPECT_EQ(data.values[0][0], x[2500]);
+  for (const auto& [from, to] : std::vector<std::pair<double, double>>{
+           {-1.0, 0.5}, {0.2, 0.1}, {0.3, 5.0}, {0.30001, 0.30002}}) {
+    io::ResultsData again = synthetic_run(10000);
+    ReportDataOptions bad;
+    bad.from = from;
+    bad.to = to;
+    try {
+      window_results(again, bad);
+      ADD_FAILURE() << from << " " << to;
+    } catch (const InputError& e) {
+      EXPECT_TRUE(e.key() == "--from" || e.key() == "--to") << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace raceway::analysis

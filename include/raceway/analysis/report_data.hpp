@@ -19,7 +19,16 @@ namespace raceway::analysis {
 struct ReportDataOptions {
   std::string signal;  ///< channel for spectrum, envelope, histogram ("" = first acceleration)
   std::string body;    ///< body for the orbit / phase plane ("" = the signal's body)
+  /// Time window of a results file [s] (its own time axis, both ends included): every figure
+  /// shows only these samples. nullopt = from the start / to the end.
+  std::optional<double> from{};
+  std::optional<double> to{};
 };
+
+/// Keep the rows of `data` with options.from ≤ time ≤ options.to (`raceway report --from/--to`;
+/// nothing when neither is set). InputError naming --from or --to for a window outside the
+/// record or with fewer than 2 samples.
+void window_results(io::ResultsData& data, const ReportDataOptions& options);
 
 /// True when `path` is a CSV written by `raceway curve` (recognised by its header line).
 bool is_curve_csv(const std::string& path);
