@@ -1,5 +1,7 @@
 #include "cli_support.hpp"
 
+#include <fmt/core.h>
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -37,6 +39,17 @@ analysis::BearingAtSpeed named_bearing_at_speed(const std::string& bearing,
                      "a finite shaft speed > 0, e.g. \"1797 rpm\"");
   }
   return b;
+}
+
+signal::FrequencyBand parse_band_option(const std::vector<std::string>& band, double fs) {
+  const double lo = parse_option_quantity(band[0], units::Dimension::frequency, "--band");
+  const double hi = parse_option_quantity(band[1], units::Dimension::frequency, "--band");
+  if (!(lo >= 0.0 && hi > lo && hi <= 0.5 * fs)) {
+    throw InputError(command_line, "--band", "\"" + band[0] + " " + band[1] + "\"",
+                     "not a band below Nyquist",
+                     fmt::format("0 <= LO < HI <= {:.6g} Hz (half the sample rate)", 0.5 * fs));
+  }
+  return {lo, hi};
 }
 
 void print_json(const nlohmann::json& value) {

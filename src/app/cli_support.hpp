@@ -3,11 +3,13 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "raceway/analysis/signal_analysis.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/core/units.hpp"
 #include "raceway/io/signal_input.hpp"
+#include "raceway/signal/envelope.hpp"
 
 namespace raceway::app {
 
@@ -25,6 +27,10 @@ double parse_option_quantity(const std::string& text, units::Dimension dimension
 analysis::BearingAtSpeed named_bearing_at_speed(const std::string& bearing,
                                                 const std::string& speed,
                                                 const io::SampledSignal& input);
+
+/// --band LO HI (two frequencies with units) for a record sampled at fs [Hz]: InputError naming
+/// --band unless 0 <= LO < HI <= fs/2.
+signal::FrequencyBand parse_band_option(const std::vector<std::string>& band, double fs);
 
 /// Print JSON to stdout, indented, with a trailing newline.
 void print_json(const nlohmann::json& value);

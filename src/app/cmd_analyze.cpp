@@ -263,16 +263,7 @@ analysis::SpectrumSettings spectrum_settings(const Options& o, analysis::Spectru
   settings.segment_length = o.segment_length;
   settings.overlap = o.overlap;
   settings.squared_envelope = o.squared;
-  if (!o.band.empty()) {
-    const double lo = parse_option_quantity(o.band[0], units::Dimension::frequency, "--band");
-    const double hi = parse_option_quantity(o.band[1], units::Dimension::frequency, "--band");
-    if (!(lo >= 0.0 && hi > lo && hi <= 0.5 * fs)) {
-      throw InputError(command_line, "--band", "\"" + o.band[0] + " " + o.band[1] + "\"",
-                       "not a band below Nyquist",
-                       fmt::format("0 <= LO < HI <= {:.6g} Hz (half the sample rate)", 0.5 * fs));
-    }
-    settings.envelope_band = signal::FrequencyBand{lo, hi};
-  }
+  if (!o.band.empty()) settings.envelope_band = parse_band_option(o.band, fs);
   return settings;
 }
 

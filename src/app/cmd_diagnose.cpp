@@ -114,16 +114,7 @@ void run(const Options& o) {
   options.max_harmonics = o.harmonics;
   options.significance = o.significance;
   const double fs = input.sample_rate;
-  if (!o.band.empty()) {
-    const double lo = parse_option_quantity(o.band[0], units::Dimension::frequency, "--band");
-    const double hi = parse_option_quantity(o.band[1], units::Dimension::frequency, "--band");
-    if (!(lo >= 0.0 && hi > lo && hi <= 0.5 * fs)) {
-      throw InputError(command_line, "--band", "\"" + o.band[0] + " " + o.band[1] + "\"",
-                       "not a band below Nyquist",
-                       fmt::format("0 <= LO < HI <= {:.6g} Hz (half the sample rate)", 0.5 * fs));
-    }
-    options.band = signal::FrequencyBand{lo, hi};
-  }
+  if (!o.band.empty()) options.band = parse_band_option(o.band, fs);
   analysis::Diagnosis d;
   try {
     d = analysis::diagnose(input.values, fs, bearing, options);

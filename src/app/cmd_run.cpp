@@ -100,9 +100,10 @@ void add_run_command(CLI::App& app) {
     // The order below is that of the run before the pipeline moved to run/run_case.hpp:
     // equilibrium start, writer, natural frequencies (using the run's scratch), integration.
     run::CaseRun run(c);
-    io::ResultsWriter writer(
-        output, run.channels(), run::run_metadata(c, o.case_file, run.equilibrium_iterations()),
-        o.csv ? io::ResultsFormat::csv : io::ResultsFormat::hdf5, 4096, c.output.storage);
+    io::ResultsWriter writer(output, run.channels(),
+                             run::run_metadata(c, o.case_file, run.equilibrium_iterations()),
+                             o.csv ? io::ResultsFormat::csv : io::ResultsFormat::hdf5,
+                             io::kDefaultChunkRows, c.output.storage);
     run::store(writer, run::natural_frequency_attributes(c.system, run.data(), run.equilibrium()));
     run::store(writer, run::wave_passage_attributes(c.system, c.simulation.duration));
     const std::vector<io::Channel>& channels = run.channels();

@@ -7,8 +7,10 @@
 #include <array>
 #include <cmath>
 #include <exception>
+#include <set>
 #include <stdexcept>
 
+#include "raceway/config/closest_match.hpp"
 #include "raceway/model/equilibrium.hpp"
 #include "raceway/model/modes.hpp"
 #include "raceway/surface/surface_model.hpp"
@@ -62,30 +64,6 @@ void apply_selection(Recorder& r, std::vector<std::size_t> selected) {
   }
 }
 
-// The closest channel name by edit distance, for a pattern that matches nothing.
-std::string closest_channel(const std::string& pattern, const std::vector<io::Channel>& channels) {
-  std::string best;
-  std::size_t best_distance = std::string::npos;
-  for (const io::Channel& ch : channels) {
-    const std::string& name = ch.name;
-    std::vector<std::size_t> previous(name.size() + 1), current(name.size() + 1);
-    for (std::size_t j = 0; j <= name.size(); ++j) previous[j] = j;
-    for (std::size_t i = 1; i <= pattern.size(); ++i) {
-      current[0] = i;
-      for (std::size_t j = 1; j <= name.size(); ++j) {
-        current[j] = std::min({previous[j] + 1, current[j - 1] + 1,
-                               previous[j - 1] + (pattern[i - 1] == name[j - 1] ? 0 : 1)});
-      }
-      std::swap(previous, current);
-    }
-    if (previous[name.size()] < best_distance) {
-      best_distance = previous[name.size()];
-      best = name;
-    }
-  }
-  return best;
-}
-
 }  // namespace
 
 void select_channels(Recorder& r, const std::vector<std::string>& patterns,
@@ -100,11 +78,14 @@ void select_channels(Recorder& r, const std::vector<std::string>& patterns,
       }
     }
     if (!matched) {
+      std::set<std::string> names;
+      for (const io::Channel& ch : r.channels) names.insert(ch.name);
+      const std::string near = config::closest_match(pattern, names);
       throw InputError(where, "output.signals", "\"" + pattern + "\"",
                        "matches no channel of this case",
-                       fmt::format("a channel name or glob pattern (*, ?, [...]); did you mean "
-                                   "\"{}\"? (channels: docs/results.md)",
-                                   closest_channel(pattern, r.channels)));
+                       (near.empty() ? std::string() : "did you mean \"" + near + "\"? ") +
+                           "a channel name or glob pattern (*, ?, [...]; channels: "
+                           "docs/results.md)");
     }
   }
   apply_selection(r, std::move(selected));
@@ -265,9 +246,9 @@ void fill_row(const model::System& system, model::SystemData& data, Recorder& r,
       r.row[c + 1] = pressure[1];
     }
     c += 2;
-    if (r.needs_load_zone[b]) {
-      // Seed of the load-zone scan (where the closed form does not apply): the azimuth of the
-      // most deflected element, in [0, 2π).
+    if (r.needs_load_zone[b] && !monitor.closed_form_load_zone(data.bearing_u[b], r.row[c])) {
+      // The scan, where the closed form does not apply, is seeded with the azimuth of the most
+      // deflected element, in [0, 2π).
       const auto deepest = std::max_element(d.deflection.begin(), d.deflection.end());
       double seed = 0.0;
       if (deepest != d.deflection.end()) {
@@ -276,7 +257,7 @@ void fill_row(const model::System& system, model::SystemData& data, Recorder& r,
                          2.0 * kPi);
         if (seed < 0.0) seed += 2.0 * kPi;
       }
-      r.row[c] = monitor.load_zone(data.bearing_u[b], seed);
+      r.row[c] = monitor.load_zone_by_scan(data.bearing_u[b], seed);
     }
     ++c;
     if (system.bearings[b].record_elements) {

@@ -136,19 +136,10 @@ void error_handler(int, const char* module, const char* function, char* message,
 constexpr int kMaxShortCombination = 32;
 
 int short_linear_combination(int count, sunrealtype* c, N_Vector* x, N_Vector z) {
+  // More terms than any ARKODE table has stages: SUNDIALS' own.
+  if (count < 1 || count > kMaxShortCombination) return N_VLinearCombination_Serial(count, c, x, z);
   const sunindextype size = NV_LENGTH_S(z);
   double* out = NV_DATA_S(z);
-  if (count < 1 || count > kMaxShortCombination) {
-    if (count < 1) return -1;
-    // More stages than any ARKODE table has; plain passes, summing into a fresh copy of X_0.
-    std::vector<double> sum(static_cast<std::size_t>(size), 0.0);
-    for (int i = 0; i < count; ++i) {
-      const double* xi = NV_DATA_S(x[i]);
-      for (sunindextype j = 0; j < size; ++j) sum[static_cast<std::size_t>(j)] += c[i] * xi[j];
-    }
-    std::copy(sum.begin(), sum.end(), out);
-    return 0;
-  }
   const double* rows[kMaxShortCombination];
   for (int i = 0; i < count; ++i) rows[i] = NV_DATA_S(x[i]);
   for (sunindextype j = 0; j < size; ++j) {

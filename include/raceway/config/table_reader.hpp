@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "raceway/config/closest_match.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/core/units.hpp"
 
@@ -29,11 +30,6 @@ toml::table parse_toml_file(const std::string& path);
 
 /// Parse TOML text held in memory; `origin` names it in messages.
 toml::table parse_toml_text(std::string_view text, const std::string& origin);
-
-/// The closest of `candidates` to `word` by edit distance, or "" when none is close enough.
-std::string closest_match(std::string_view word,
-                          std::initializer_list<std::string_view> candidates);
-std::string closest_match(std::string_view word, const std::set<std::string>& candidates);
 
 class TableReader {
  public:

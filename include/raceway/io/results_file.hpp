@@ -35,6 +35,9 @@ struct Channel {
 
 enum class ResultsFormat { hdf5, csv };
 
+/// Samples buffered between writes by default (0.2 s at 20 kHz).
+inline constexpr std::size_t kDefaultChunkRows = 4096;
+
 /// How the signal samples are stored (case files: [output] precision, compression).
 struct SignalStorage {
   /// float32 halves the file (7 significant digits: 1e-7 relative, far below any sensor's
@@ -71,8 +74,8 @@ class ResultsWriter {
   /// chunk_rows.
   /// \param storage     sample type and compression of the signals
   ResultsWriter(std::string path, std::vector<Channel> channels, RunMetadata metadata,
-                ResultsFormat format = ResultsFormat::hdf5, std::size_t chunk_rows = 4096,
-                SignalStorage storage = {});
+                ResultsFormat format = ResultsFormat::hdf5,
+                std::size_t chunk_rows = kDefaultChunkRows, SignalStorage storage = {});
   /// Without finish() (an exception is unwinding past the run): closes and deletes the
   /// .partial file, so that no half-written file is mistaken for a result.
   ~ResultsWriter();
