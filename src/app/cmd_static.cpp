@@ -88,14 +88,24 @@ void add_static_command(CLI::App& app) {
       for (const auto& r : reports) {
         for (size_t j = 0; j < r.elements.size(); ++j) {
           const auto& el = r.elements[j];
-          elements.push_back({{"bearing", r.name},
-                              {"index", j},
-                              {"azimuth", el.azimuth},
-                              {"deflection", el.deflection},
-                              {"load", el.load},
-                              {"contact_angle", el.contact_angle},
-                              {"inner", race_json(el.inner)},
-                              {"outer", race_json(el.outer)}});
+          nlohmann::json row = {{"bearing", r.name},
+                                {"index", j},
+                                {"azimuth", el.azimuth},
+                                {"deflection", el.deflection},
+                                {"load", el.load},
+                                {"contact_angle", el.contact_angle},
+                                {"inner", race_json(el.inner)},
+                                {"outer", race_json(el.outer)}};
+          if (r.bearing->model.high_speed.active) {
+            row["inner"]["load"] = el.inner_load;
+            row["inner"]["contact_angle"] = el.inner_contact_angle;
+            row["outer"]["load"] = el.outer_load;
+            row["outer"]["contact_angle"] = el.outer_contact_angle;
+            row["centrifugal_force"] = el.centrifugal_force;
+            row["gyroscopic_moment"] = el.gyroscopic_moment;
+            row["orbital_speed"] = el.orbital_speed;
+          }
+          elements.push_back(std::move(row));
         }
         bearings.push_back(
             {{"name", r.name},
@@ -132,6 +142,11 @@ void add_static_command(CLI::App& app) {
                                   {"race", peak_owner->peak.inner_race ? "inner" : "outer"}};
       } else {
         out["max_pressure_at"] = nullptr;
+      }
+      if (c.spec.model_options.speed_effects) {
+        out["speed_effects"] = {{"speed", c.spec.model_options.ring_speed},
+                                {"raceway_control", bearing::raceway_control_name(
+                                                        c.spec.model_options.raceway_control)}};
       }
       if (model.arrangement != statics::Arrangement::single) {
         out["set"] = {{"arrangement", statics::arrangement_name(model.arrangement)},
@@ -180,9 +195,32 @@ void add_static_command(CLI::App& app) {
     } else {
       fmt::print("max pressure  0 (no element loaded)\n");
     }
+    const bool high_speed = c.spec.model_options.speed_effects;
+    if (high_speed) {
+      fmt::print(
+          "speed effects inner ring {:.6g} rpm, raceway control {}: per ball Q_i, alpha_i "
+          "(inner) and Q_o, alpha_o (outer), centrifugal force F_c, gyroscopic moment M_g\n",
+          c.spec.model_options.ring_speed * 30.0 / units::pi,
+          bearing::raceway_control_name(c.spec.model_options.raceway_control));
+    }
     for (const auto& r : reports) {
       fmt::print("\n{}: {} of {} elements loaded, load zone half-angle {:.3f} deg\n", r.name,
                  r.loaded, r.elements.size(), r.load_zone_half_angle * kDeg);
+      if (high_speed) {
+        fmt::print("{:>3} {:>8} {:>10} {:>8} {:>10} {:>8} {:>9} {:>10} | {:>9} {:>9}\n", "j",
+                   "psi deg", "Q_i N", "alpha_i", "Q_o N", "alpha_o", "F_c N", "M_g N*mm",
+                   "p_i MPa", "p_o MPa");
+        for (size_t j = 0; j < r.elements.size(); ++j) {
+          const auto& el = r.elements[j];
+          fmt::print(
+              "{:>3} {:>8.2f} {:>10.5g} {:>8.3f} {:>10.5g} {:>8.3f} {:>9.4g} {:>10.4g} | {:>9.2f} "
+              "{:>9.2f}\n",
+              j, el.azimuth * kDeg, el.inner_load, el.inner_contact_angle * kDeg, el.outer_load,
+              el.outer_contact_angle * kDeg, el.centrifugal_force, el.gyroscopic_moment * 1e3,
+              el.inner.max_pressure * 1e-6, el.outer.max_pressure * 1e-6);
+        }
+        continue;
+      }
       fmt::print("{:>3} {:>8} {:>11} {:>11} {:>8} | {:>8} {:>8} {:>9} | {:>8} {:>8} {:>9}\n", "j",
                  "psi deg", "defl um", "load N", "alpha", "a_i mm", "b_i mm", "p_i MPa", "a_o mm",
                  "b_o mm", "p_o MPa");

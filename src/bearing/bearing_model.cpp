@@ -8,10 +8,12 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "high_speed_internal.hpp"
 #include "raceway/contact/line_contact.hpp"
 
 namespace raceway::bearing {
@@ -68,10 +70,10 @@ struct Chebyshev {
   double slope(double c) const { return clenshaw(derivative, c); }
 };
 
-StiffnessTable build_stiffness_table(const geometry::BearingGeometry& geometry,
-                                     contact::HertzMethod method) {
-  const Chebyshev k_of_c(
-      [&](double c) { return contact_layer_stiffness(geometry, std::acos(c), method); });
+}  // namespace
+
+StiffnessTable stiffness_table_of(const std::function<double(double)>& function) {
+  const Chebyshev k_of_c(function);
   StiffnessTable table;
   table.intervals = kTableIntervals;
   const double h = 1.0 / kTableIntervals;
@@ -83,6 +85,14 @@ StiffnessTable build_stiffness_table(const geometry::BearingGeometry& geometry,
     table.slope[i] = h * k_of_c.slope(c);
   }
   return table;
+}
+
+namespace {
+
+StiffnessTable build_stiffness_table(const geometry::BearingGeometry& geometry,
+                                     contact::HertzMethod method) {
+  return stiffness_table_of(
+      [&](double c) { return contact_layer_stiffness(geometry, std::acos(c), method); });
 }
 
 // Cubic Hermite interpolation of the table at c ∈ [0, 1]; dK/dc into slope.
@@ -432,7 +442,13 @@ BearingModel compile(const geometry::BearingGeometry& geometry, const ModelOptio
     if (options.stiffness_angle == StiffnessAngle::actual) {
       model.stiffness_table = build_stiffness_table(geometry, options.hertz_method);
     }
+    compile_high_speed(geometry, options, alpha0, model.high_speed);
   } else {
+    if (options.speed_effects) {
+      throw std::invalid_argument(
+          "bearing model: speed effects (centrifugal and gyroscopic loads) are modelled for ball "
+          "bearings only");
+    }
     model.law = ElementLaw::roller;
     model.load_exponent = contact::palmgren_exponent;
     if (options.roller_slices < 1 || options.roller_slices > 1000) {
@@ -470,6 +486,15 @@ BearingData make_data(const BearingModel& model) {
   if (model.law == ElementLaw::roller) {
     data.slice_deflection.assign(Z * model.slice_count, 0.0);
     data.slice_load.assign(Z * model.slice_count, 0.0);
+  }
+  if (model.high_speed.active) {
+    HighSpeedData& h = data.high_speed;
+    for (auto* v : {&h.ball_radial, &h.ball_axial, &h.inner_deflection, &h.outer_deflection,
+                    &h.inner_load, &h.outer_load, &h.inner_contact_angle, &h.outer_contact_angle,
+                    &h.centrifugal_force, &h.gyroscopic_moment, &h.orbital_speed, &h.spin_speed}) {
+      v->assign(Z, 0.0);
+    }
+    h.valid.assign(Z, 0);
   }
   data.stiffness.setZero();
   return data;
@@ -513,7 +538,9 @@ void evaluate(const BearingModel& model, const Vector5& u, std::span<const doubl
     sin_psi = data.sin_psi.data();
   }
 
-  if (model.law == ElementLaw::ball) {
+  if (model.law == ElementLaw::ball && model.high_speed.active) {
+    evaluate_high_speed(model, u, extra, stride_element, data, outputs, cos_psi, sin_psi);
+  } else if (model.law == ElementLaw::ball) {
     // One switch per call selects the specialised element loop.
     const bool jacobian = (outputs & output_jacobian) != 0;
     const bool variable_k = !model.stiffness_table.value.empty();

@@ -52,12 +52,30 @@ std::vector<ElementResult> element_results(const BearingModel& model, const Bear
     if (ball) {
       e.contact_angle = std::atan2(data.sin_contact_angle[static_cast<size_t>(j)],
                                    data.cos_contact_angle[static_cast<size_t>(j)]);
-      if (e.load > 0.0) {
-        // γ depends on |α| only (cos α); the contact layer takes angles in [0°, 90°].
-        const auto contacts = contact::ball_race_contacts(model.geometry, std::abs(e.contact_angle),
-                                                          model.options.hertz_method);
-        e.inner = from_point(contacts.inner, e.load);
-        e.outer = from_point(contacts.outer, e.load);
+      e.inner_load = e.outer_load = e.load;
+      e.inner_contact_angle = e.outer_contact_angle = e.contact_angle;
+      if (model.high_speed.active) {
+        const HighSpeedData& h = data.high_speed;
+        const size_t i = static_cast<size_t>(j);
+        e.inner_load = h.inner_load[i];
+        e.outer_load = h.outer_load[i];
+        e.inner_contact_angle = h.inner_contact_angle[i];
+        e.outer_contact_angle = h.outer_contact_angle[i];
+        e.centrifugal_force = h.centrifugal_force[i];
+        e.gyroscopic_moment = h.gyroscopic_moment[i];
+        e.orbital_speed = h.orbital_speed[i];
+      }
+      // γ depends on |α| only (cos α); the contact layer takes angles in [0°, 90°]. Each race
+      // at its own angle and load (the same ones without speed effects).
+      if (e.inner_load > 0.0) {
+        const auto contacts = contact::ball_race_contacts(
+            model.geometry, std::abs(e.inner_contact_angle), model.options.hertz_method);
+        e.inner = from_point(contacts.inner, e.inner_load);
+      }
+      if (e.outer_load > 0.0) {
+        const auto contacts = contact::ball_race_contacts(
+            model.geometry, std::abs(e.outer_contact_angle), model.options.hertz_method);
+        e.outer = from_point(contacts.outer, e.outer_load);
       }
       continue;
     }

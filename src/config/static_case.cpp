@@ -20,7 +20,8 @@ using units::Dimension;
 constexpr const char* kLoadKeys[5] = {"radial_x", "radial_y", "axial", "moment_x", "moment_y"};
 constexpr const char* kDisplacementKeys[5] = {"x", "y", "z", "theta_x", "theta_y"};
 
-void read_analysis(TableReader& t, bearing::ModelOptions& options) {
+void read_analysis(TableReader& t, bearing::ModelOptions& options,
+                   const std::vector<geometry::BearingGeometry>& bearings) {
   if (const auto k = t.optional_choice("contact_stiffness", {"actual_angle", "free_angle"})) {
     options.stiffness_angle =
         *k == "free_angle" ? bearing::StiffnessAngle::free : bearing::StiffnessAngle::actual;
@@ -38,6 +39,34 @@ void read_analysis(TableReader& t, bearing::ModelOptions& options) {
   }
   if (const auto psi = t.optional_quantity("first_element_azimuth", Dimension::angle)) {
     options.first_element_azimuth = *psi;
+  }
+  // High-speed quasi-statics (bearing/high_speed.hpp): centrifugal and gyroscopic ball loads.
+  const auto speed = t.optional_quantity("speed", Dimension::angular_speed);
+  const auto control = t.optional_choice("raceway_control", {"outer", "inner", "none"});
+  if (speed) {
+    if (!(*speed >= 0.0) || !std::isfinite(*speed)) {
+      t.fail("speed", "the inner-ring speed must be a finite, non-negative speed",
+             "a speed >= 0, e.g. \"20000 rpm\" (0 = the high-speed model at rest)");
+    }
+    for (const auto& b : bearings) {
+      if (!geometry::is_ball_bearing(b.type)) {
+        t.fail("speed",
+               "centrifugal and gyroscopic ball loads are modelled for ball bearings only; this "
+               "case has a cylindrical roller bearing",
+               "leave analysis.speed out for roller bearings");
+      }
+    }
+    options.speed_effects = true;
+    options.ring_speed = *speed;
+  }
+  if (control) {
+    if (!speed) {
+      t.fail("raceway_control", "raceway control only matters with the ball speed effects",
+             "also give analysis.speed, e.g. \"20000 rpm\"");
+    }
+    options.raceway_control = *control == "outer"   ? bearing::RacewayControl::outer
+                              : *control == "inner" ? bearing::RacewayControl::inner
+                                                    : bearing::RacewayControl::none;
   }
   t.finish();
 }
@@ -185,7 +214,8 @@ StaticCase read_static_case(const std::string& path, bool need_conditions) {
     c.spec.defects.push_back(std::move(defects));
   }
 
-  if (auto analysis = root.table("analysis")) read_analysis(*analysis, c.spec.model_options);
+  if (auto analysis = root.table("analysis"))
+    read_analysis(*analysis, c.spec.model_options, c.spec.bearings);
 
   // Set.
   auto set = root.table("set");

@@ -51,6 +51,7 @@
 #include <span>
 #include <vector>
 
+#include "raceway/bearing/high_speed.hpp"
 #include "raceway/contact/hertz_point.hpp"
 #include "raceway/geometry/bearing_geometry.hpp"
 
@@ -78,6 +79,11 @@ struct ModelOptions {
   contact::HertzMethod hertz_method = contact::HertzMethod::exact;
   int roller_slices = 20;              ///< n_s, slices per roller (rollers only), 1..1000
   double first_element_azimuth = 0.0;  ///< ψ₀ [rad], azimuth of element 0
+  /// Ball bearings: centrifugal force and gyroscopic moment of each ball (high_speed.hpp) at
+  /// ring_speed; off: massless balls, one series contact law per ball.
+  bool speed_effects = false;
+  double ring_speed = 0.0;  ///< inner-ring speed, outer ring still [rad/s] (with speed_effects)
+  RacewayControl raceway_control = RacewayControl::outer;
 };
 
 /// K(cos α) on a uniform grid of c = cos α ∈ [0, 1], as cubic Hermite pieces. Built from a
@@ -119,6 +125,8 @@ struct BearingModel {
   std::vector<double> cos_azimuth;  ///< cos ψ_j (Z)
   std::vector<double> sin_azimuth;  ///< sin ψ_j (Z)
 
+  HighSpeedModel high_speed;  ///< active with ModelOptions::speed_effects (balls only)
+
   double load_exponent = 1.5;  ///< n in Q = K δⁿ: 3/2 (balls) or 10/9 (rollers)
   double length_scale = 0.0;   ///< radius that turns rotations into lengths (R_i or d_m/2) [m]
 };
@@ -137,6 +145,9 @@ struct BearingData {
   std::vector<double> sin_psi;            ///< scratch: sin(ψ_j + shift) (Z)
   Vector5 force = Vector5::Zero();        ///< F (Fx, Fy, Fz, Mx, My) [N, N·m]
   Matrix5 stiffness = Matrix5::Zero();  ///< ∂F/∂u [N/m, N, N/rad, N·m/rad], with output_jacobian
+  /// Per-ball inner/outer contacts, centrifugal force, gyroscopic moment (speed effects only;
+  /// then load, cos/sin α and contact_angle above are the inner contact's, deflection δ_i + δ_o).
+  HighSpeedData high_speed;
   double energy = 0.0;      ///< Σ ∫Q dδ = Σ Q δ/(n+1) [J]: the strain energy for constant K
   int loaded_elements = 0;  ///< elements with Q > 0
 };

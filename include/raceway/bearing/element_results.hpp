@@ -26,9 +26,18 @@ struct ElementResult {
   double azimuth = 0.0;        ///< ψ_j [rad], including the azimuth shift
   double deflection = 0.0;     ///< δ_j [m], < 0 = gap
   double load = 0.0;           ///< Q_j [N]
-  double contact_angle = 0.0;  ///< α_j [rad] (0 for rollers)
+  double contact_angle = 0.0;  ///< α_j [rad] (0 for rollers); with speed effects the inner one
   RaceContact inner;
   RaceContact outer;
+  // With speed effects (high_speed.hpp) each race has its own load and angle; without them
+  // these repeat load and contact_angle.
+  double inner_load = 0.0;           ///< Q_i [N]
+  double outer_load = 0.0;           ///< Q_o [N]
+  double inner_contact_angle = 0.0;  ///< α_i [rad]
+  double outer_contact_angle = 0.0;  ///< α_o [rad]
+  double centrifugal_force = 0.0;    ///< F_c [N] (0 without speed effects)
+  double gyroscopic_moment = 0.0;    ///< M_g [N·m] (0 without speed effects)
+  double orbital_speed = 0.0;        ///< ω_m, the ball's orbital speed [rad/s] (speed effects)
 };
 
 /// Element table of an evaluated state (data from evaluate(model, ..., data)).

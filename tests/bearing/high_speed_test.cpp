@@ -1,0 +1,221 @@
+// High-speed ball model (bearing/high_speed.hpp): at rest it is the series law; at speed each
+// ball is in equilibrium under Q_i, Q_o, F_c and M_g as Harris Vol. 2 eqs. 3.40–3.41 write them,
+// the ball centre is the minimum of an independently written potential energy, the analytic
+// Jacobian matches central differences, and the contact angles split as Jones–Harris predict.
+#include "raceway/bearing/high_speed.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "raceway/bearing/bearing_model.hpp"
+#include "raceway/bearing/reference_bearings.hpp"
+#include "raceway/contact/hertz_point.hpp"
+#include "support/constants.hpp"
+
+namespace raceway::bearing {
+namespace {
+
+using ::raceway::test::constants::kPi;
+using reference::angular_contact_218;
+using reference::cylindrical_roller_rail;
+using reference::deep_groove_209;
+constexpr double kRpm = 2.0 * kPi / 60.0;
+
+BearingModel high_speed_model(const geometry::BearingGeometry& g, double speed,
+                              RacewayControl control = RacewayControl::outer,
+                              StiffnessAngle angle = StiffnessAngle::actual) {
+  ModelOptions o;
+  o.stiffness_angle = angle;
+  o.speed_effects = true;
+  o.ring_speed = speed;
+  o.raceway_control = control;
+  return compile(g, o);
+}
+
+// A state with every ball loaded: axial push plus a little radial and tilt.
+Vector5 loaded_state(const BearingModel& m, double axial) {
+  Vector5 u;
+  u << 2e-6, -1e-6, axial, 2e-5, -1e-5;
+  (void)m;
+  return u;
+}
+
+TEST(HighSpeedBall, AtRestEqualsTheSeriesLaw) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const auto& g : {angular_contact_218(), deep_groove_209(0.0)}) {
+    ModelOptions series_options;
+    const BearingModel series = compile(g, series_options);
+    const BearingModel rest = high_speed_model(g, 0.0);
+    BearingData a = make_data(series), b = make_data(rest);
+    for (int trial = 0; trial < 50; ++trial) {
+      Vector5 u;
+      u << 20e-6 * unit(rng), 20e-6 * unit(rng), 20e-6 + 20e-6 * unit(rng), 2e-4 * unit(rng),
+          2e-4 * unit(rng);
+      evaluate(series, u, {}, a);
+      evaluate(rest, u, {}, b);
+      const double scale = a.force.head<3>().norm() + 1.0;
+      EXPECT_LE((a.force - b.force).norm(), 1e-12 * scale) << trial;
+      for (int j = 0; j < series.element_count; ++j) {
+        EXPECT_NEAR(a.load[j], b.high_speed.inner_load[j], 1e-12 * (a.load[j] + 1.0));
+        EXPECT_NEAR(a.load[j], b.high_speed.outer_load[j], 1e-12 * (a.load[j] + 1.0));
+        if (a.load[j] > 0.0) {
+          EXPECT_NEAR(b.high_speed.inner_contact_angle[j], b.high_speed.outer_contact_angle[j],
+                      1e-12);
+        }
+      }
+      const double k_scale = a.stiffness.cwiseAbs().maxCoeff();
+      EXPECT_LE((a.stiffness - b.stiffness).cwiseAbs().maxCoeff(), 1e-9 * k_scale) << trial;
+    }
+  }
+}
+
+// Harris Vol. 2 eqs. 3.40–3.41 recomputed from the reported per-ball results.
+TEST(HighSpeedBall, EveryBallIsInEquilibrium) {
+  const auto g = angular_contact_218();
+  for (const RacewayControl control :
+       {RacewayControl::outer, RacewayControl::inner, RacewayControl::none}) {
+    const BearingModel m = high_speed_model(g, 12000 * kRpm, control);
+    BearingData d = make_data(m);
+    evaluate(m, loaded_state(m, 40e-6), {}, d);
+    const HighSpeedData& h = d.high_speed;
+    const double lambda_i = control == RacewayControl::inner ? 2.0 : 0.0;
+    const double lambda_o = control == RacewayControl::outer ? 2.0 : 0.0;
+    const double D = g.element_diameter;
+    for (int j = 0; j < m.element_count; ++j) {
+      const double ai = h.inner_contact_angle[j], ao = h.outer_contact_angle[j];
+      const double f = h.gyroscopic_moment[j] / D;
+      const double axial = h.inner_load[j] * std::sin(ai) - h.outer_load[j] * std::sin(ao) -
+                           lambda_i * f * std::cos(ai) + lambda_o * f * std::cos(ao);
+      const double radial = h.inner_load[j] * std::cos(ai) - h.outer_load[j] * std::cos(ao) +
+                            lambda_i * f * std::sin(ai) - lambda_o * f * std::sin(ao) +
+                            h.centrifugal_force[j];
+      const double scale = h.outer_load[j];
+      EXPECT_LE(std::abs(axial), 1e-10 * scale) << j;
+      EXPECT_LE(std::abs(radial), 1e-10 * scale) << j;
+      // F_c = ½ m d_m ω_m² with m = ρπD³/6.
+      const double mass = g.material.density * kPi * D * D * D / 6.0;
+      EXPECT_NEAR(h.centrifugal_force[j],
+                  0.5 * mass * g.pitch_diameter * h.orbital_speed[j] * h.orbital_speed[j],
+                  1e-12 * h.centrifugal_force[j]);
+      if (control == RacewayControl::none) {
+        EXPECT_EQ(h.gyroscopic_moment[j], 0.0);
+      } else {
+        EXPECT_GT(h.gyroscopic_moment[j], 0.0);
+      }
+    }
+  }
+}
+
+// Jones–Harris: the centrifugal force opens the inner contact angle and closes the outer one;
+// the outer race carries the extra load; at a low speed the ball orbit speed tends to the
+// kinematic cage speed ω(1 − γ cos α)/2 of the frequency layer.
+TEST(HighSpeedBall, SpeedSplitsTheContactAngles) {
+  const auto g = angular_contact_218();
+  const BearingModel rest = high_speed_model(g, 0.0);
+  const BearingModel fast = high_speed_model(g, 10000 * kRpm);
+  BearingData a = make_data(rest), b = make_data(fast);
+  Vector5 u = Vector5::Zero();
+  u[2] = 30e-6;  // pure thrust
+  evaluate(rest, u, {}, a);
+  evaluate(fast, u, {}, b);
+  const double alpha = a.high_speed.inner_contact_angle[0];
+  for (int j = 0; j < fast.element_count; ++j) {
+    EXPECT_GT(b.high_speed.inner_contact_angle[j], alpha + 1e-3);
+    EXPECT_LT(b.high_speed.outer_contact_angle[j], alpha - 1e-3);
+    EXPECT_GT(b.high_speed.outer_load[j], b.high_speed.inner_load[j]);
+    // All balls alike under pure thrust.
+    EXPECT_NEAR(b.high_speed.inner_load[j], b.high_speed.inner_load[0],
+                1e-9 * b.high_speed.inner_load[0]);
+  }
+  const double gamma = g.element_diameter * std::cos(alpha) / g.pitch_diameter;
+  const BearingModel slow = high_speed_model(g, 0.1 * kRpm);
+  BearingData c = make_data(slow);
+  evaluate(slow, u, {}, c);
+  EXPECT_NEAR(c.high_speed.orbital_speed[0], 0.1 * kRpm * 0.5 * (1.0 - gamma), 1e-10 * 0.1 * kRpm);
+}
+
+// The ball centre without gyroscopic moment and with K held at the free angle minimises the
+// potential U(X) = (2/5) K_i δ_i^{5/2} + (2/5) K_o δ_o^{5/2} − F_c X_r (F_c taken as found),
+// written here from the geometry alone; a coarse-to-fine grid search finds its minimum.
+TEST(HighSpeedBall, BallCentreMinimisesThePotentialEnergy) {
+  const auto g = angular_contact_218();
+  const BearingModel m =
+      high_speed_model(g, 15000 * kRpm, RacewayControl::none, StiffnessAngle::free);
+  BearingData d = make_data(m);
+  Vector5 u = Vector5::Zero();
+  u[2] = 25e-6;
+  evaluate(m, u, {}, d);
+  const contact::BallRaceContacts rc =
+      contact::ball_race_contacts(g, g.contact_angle, contact::HertzMethod::exact);
+  const double ki = rc.inner.stiffness_constant, ko = rc.outer.stiffness_constant;
+  const double D = g.element_diameter;
+  const double ri = (g.inner_groove_curvature - 0.5) * D, ro = (g.outer_groove_curvature - 0.5) * D;
+  const double pr = m.groove_centre_radial, pz = m.groove_centre_axial + u[2];
+  const double fc = d.high_speed.centrifugal_force[0];
+  const auto energy = [&](double xr, double xz) {
+    const double d_inner = std::max(std::hypot(pr - xr, pz - xz) - ri, 0.0);
+    const double d_outer = std::max(std::hypot(xr, xz) - ro, 0.0);
+    return 0.4 * ki * std::pow(d_inner, 2.5) + 0.4 * ko * std::pow(d_outer, 2.5) - fc * xr;
+  };
+  double xr = ro * std::cos(g.contact_angle), xz = ro * std::sin(g.contact_angle);
+  for (double h = 1e-5; h > 1e-12; h *= 0.5) {
+    for (int sweep = 0; sweep < 40; ++sweep) {
+      double best = energy(xr, xz), br = xr, bz = xz;
+      for (int i = -1; i <= 1; ++i)
+        for (int k = -1; k <= 1; ++k) {
+          const double e = energy(xr + i * h, xz + k * h);
+          if (e < best) {
+            best = e;
+            br = xr + i * h;
+            bz = xz + k * h;
+          }
+        }
+      if (br == xr && bz == xz) break;
+      xr = br;
+      xz = bz;
+    }
+  }
+  EXPECT_NEAR(d.high_speed.ball_radial[0], xr, 2e-11);
+  EXPECT_NEAR(d.high_speed.ball_axial[0], xz, 2e-11);
+}
+
+TEST(HighSpeedBall, JacobianMatchesCentralDifferences) {
+  const auto g = angular_contact_218();
+  for (const RacewayControl control : {RacewayControl::outer, RacewayControl::inner}) {
+    const BearingModel m = high_speed_model(g, 12000 * kRpm, control);
+    BearingData d = make_data(m), p = make_data(m);
+    const Vector5 u = loaded_state(m, 40e-6);
+    evaluate(m, u, {}, d);
+    Matrix5 fd;
+    const double h = 1e-9;
+    for (int k = 0; k < 5; ++k) {
+      const double step = k >= 3 ? h / m.length_scale : h;
+      Vector5 plus = u, minus = u;
+      plus[k] += step;
+      minus[k] -= step;
+      evaluate(m, plus, {}, p, output_forces);
+      const Vector5 fp = p.force;
+      evaluate(m, minus, {}, p, output_forces);
+      fd.col(k) = (fp - p.force) / (2.0 * step);
+    }
+    Vector5 s;
+    s << 1, 1, 1, m.length_scale, m.length_scale;
+    const Matrix5 scale = (s * s.transpose()).cwiseInverse();
+    const double err = (fd - d.stiffness).cwiseProduct(scale).cwiseAbs().maxCoeff() /
+                       d.stiffness.cwiseProduct(scale).cwiseAbs().maxCoeff();
+    EXPECT_LT(err, 1e-6) << raceway_control_name(control);
+  }
+}
+
+TEST(HighSpeedBall, RollerBearingsAreRefused) {
+  ModelOptions o;
+  o.speed_effects = true;
+  o.ring_speed = 1000.0;
+  EXPECT_THROW(compile(cylindrical_roller_rail(), o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace raceway::bearing
