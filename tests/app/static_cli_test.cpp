@@ -294,6 +294,32 @@ radial_x = "5 kN"
   EXPECT_EQ(r.out, "");
 }
 
+// High-speed quasi-statics of the shipped spindle pair: at speed the inner contact angle opens,
+// the outer one closes, the outer race carries the extra (centrifugal) load, and the radial
+// stiffness falls below the pair's at rest (Jones–Harris; Harris & Kotzalas Vol. 2 ch. 3).
+TEST(CliStatic, SpindlePairAtSpeedSplitsAnglesAndLosesRadialStiffness) {
+  const auto fast = json_of(run_cli("static examples/static_spindle_7014_pair.toml --json"));
+  std::ifstream in(std::string(RACEWAY_SOURCE_DIR) + "/examples/static_spindle_7014_pair.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string rest = text.str();
+  rest.replace(rest.find("speed = \"20000 rpm\""), 19, "speed = \"0 rpm\"");
+  const auto slow =
+      json_of(run_cli("static '" + write_case("spindle_rest.toml", rest) + "' --json"));
+  ASSERT_TRUE(fast.contains("speed_effects"));
+  EXPECT_NEAR(double(fast["speed_effects"]["speed"]), 20000 * 2 * kPi / 60, 1e-9);
+  for (const auto& e : fast["elements"]) {
+    const double ai = e["inner"]["contact_angle"], ao = e["outer"]["contact_angle"];
+    EXPECT_GT(ai, ao + 0.05) << e.dump();
+    EXPECT_GT(double(e["outer"]["load"]), double(e["inner"]["load"])) << e.dump();
+    EXPECT_GT(double(e["centrifugal_force"]), 100.0) << e.dump();
+  }
+  for (const auto& e : slow["elements"]) {
+    EXPECT_NEAR(double(e["inner"]["contact_angle"]), double(e["outer"]["contact_angle"]), 1e-12);
+  }
+  EXPECT_LT(double(fast["stiffness"][0][0]), 0.7 * double(slow["stiffness"][0][0]));
+}
+
 // --- validation rules: one case each ------------------------------------------------------------
 
 struct Rule {
@@ -357,6 +383,22 @@ const Rule kRules[] = {
      "[bearing]\ncatalogue = \"F-803419.ZL\"\n[load]\nradial_x = 100\n[analysis]\nroller_slices = "
      "0\n",
      "", "6: analysis.roller_slices", "out of range"},
+    {"analysis_speed_on_roller_bearing",
+     "[bearing]\ncatalogue = \"F-803419.ZL\"\n[load]\nradial_x = 100\n[analysis]\nspeed = "
+     "\"3000 rpm\"\n",
+     "", "6: analysis.speed", "ball bearings only"},
+    {"analysis_speed_negative",
+     "[bearing]\ncatalogue = \"Harris 218 angular contact\"\n[load]\naxial = 100\n[analysis]\n"
+     "speed = \"-3000 rpm\"\n",
+     "", "6: analysis.speed", "non-negative"},
+    {"analysis_raceway_control_without_speed",
+     "[bearing]\ncatalogue = \"Harris 218 angular contact\"\n[load]\naxial = 100\n[analysis]\n"
+     "raceway_control = \"inner\"\n",
+     "", "6: analysis.raceway_control", "also give analysis.speed"},
+    {"analysis_raceway_control_choice",
+     "[bearing]\ncatalogue = \"Harris 218 angular contact\"\n[load]\naxial = 100\n[analysis]\n"
+     "speed = \"3000 rpm\"\nraceway_control = \"cage\"\n",
+     "", "7: analysis.raceway_control", "not a known choice"},
     {"analysis_stiffness_choice",
      "[bearing]\ncatalogue = \"Harris 209 deep groove\"\n[load]\nradial_x = 1\n[analysis]\n"
      "contact_stiffness = \"free\"\n",
