@@ -71,7 +71,21 @@ void BM_RollerForcesJacobian(benchmark::State& state) {
   run(state, model, u, raceway::bearing::output_jacobian);
 }
 
+// The same bearing with ball speed effects at 10 000 rpm (bearing/high_speed.hpp): one warm-
+// started Newton solve per ball per call.
+void BM_BallForcesSpeedEffects(benchmark::State& state) {
+  raceway::bearing::ModelOptions options;
+  options.speed_effects = true;
+  options.ring_speed = 10000.0 * 3.14159265358979323846 / 30.0;
+  static const BearingModel model =
+      raceway::bearing::compile(raceway::bearing::reference::angular_contact_218(), options);
+  Vector5 u;
+  u << 30e-6, 10e-6, 25e-6, 2e-5, 4e-5;
+  run(state, model, u, raceway::bearing::output_forces);
+}
+
 BENCHMARK(BM_BallForces);
+BENCHMARK(BM_BallForcesSpeedEffects);
 BENCHMARK(BM_BallForcesJacobian);
 BENCHMARK(BM_BallForcesJacobianFreeK);
 BENCHMARK(BM_RollerForces);

@@ -26,7 +26,8 @@ double race_stiffness(const std::vector<double>& value, const std::vector<double
     return value[0];
   }
   const int n = intervals;
-  const double position = std::clamp(c, 0.0, 1.0) * n;
+  // c outside [0, 1] (or NaN from a degenerate trial point) reads the end of the table.
+  const double position = (c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0) * n;
   const int i = std::min(static_cast<int>(position), n - 1);
   const double t = position - i;
   const double* v = value.data() + i;
@@ -85,7 +86,7 @@ struct BallForces {
 
 // inner_contact false: the inner race cannot touch (a one-sided groove past its shoulder).
 template <class T>
-BallForces<T> ball_forces(const HighSpeedModel& hs, const T& xr, const T& xz, const T& pr,
+BallForces<T> ball_forces(const HighSpeedModel& hs, double w, const T& xr, const T& xz, const T& pr,
                           const T& pz, bool inner_contact) {
   using std::sqrt;
   BallForces<T> b;
@@ -112,7 +113,6 @@ BallForces<T> ball_forces(const HighSpeedModel& hs, const T& xr, const T& xz, co
   const T sin_beta = tan_beta * cos_beta;
   const T a_outer = (b.cos_outer + tan_beta * b.sin_outer) / (1.0 + g * b.cos_outer);
   const T a_inner = (b.cos_inner + tan_beta * b.sin_inner) / (1.0 - g * b.cos_inner);
-  const double w = hs.ring_speed;
   b.orbital = w * a_outer / (a_inner + a_outer);
   b.spin = w / (g * cos_beta * (a_inner + a_outer));
   b.centrifugal = 0.5 * hs.ball_mass * hs.pitch_diameter * b.orbital * b.orbital;
@@ -150,13 +150,9 @@ Dual4 variable4(double value, int index) {
   return Dual4(value, Eigen::Matrix<double, 4, 1>::Unit(index));
 }
 
-double residual_norm(const BallForces<double>& b) {
-  return std::hypot(b.residual_z, b.residual_r);
-}
-
 // Starting points for X: on the line of centres with the zero-speed split of δ between the races
 // (exact at ω = 0), and at the outer groove bottom held by the centrifugal force alone.
-void starting_points(const HighSpeedModel& hs, double pr, double pz, double start[2][2]) {
+void starting_points(const HighSpeedModel& hs, double w, double pr, double pz, double start[2][2]) {
   const double distance = std::hypot(pr, pz);
   const double ur = pr / distance, uz = pz / distance;
   const double delta = distance - hs.inner_centre_offset - hs.outer_centre_offset;
@@ -168,7 +164,7 @@ void starting_points(const HighSpeedModel& hs, double pr, double pz, double star
   const double outer = hs.outer_centre_offset + std::max(delta, 0.0) * share_outer;
   start[0][0] = outer * ur;
   start[0][1] = outer * uz;
-  const double orbital = 0.5 * hs.ring_speed * (1.0 - hs.diameter_ratio * ur);
+  const double orbital = 0.5 * w * (1.0 - hs.diameter_ratio * ur);
   const double fc = 0.5 * hs.ball_mass * hs.pitch_diameter * orbital * orbital;
   const double k_bottom = race_stiffness(hs.outer_value, hs.outer_slope, hs.intervals, 1.0, dk);
   start[1][0] = hs.outer_centre_offset + std::cbrt((fc / k_bottom) * (fc / k_bottom));
@@ -236,6 +232,8 @@ void evaluate_high_speed(const BearingModel& model, const Vector5& u, const doub
   const double x = u[0], y = u[1], z = u[2], tilt_x = u[3], tilt_y = u[4];
   const double R = model.inner_groove_centre_radius;
   const bool jacobian = (outputs & output_jacobian) != 0;
+  // The run's ring speed when the dynamics set one (speed profiles), else the model's.
+  const double w = h.ring_speed >= 0.0 ? h.ring_speed : hs.ring_speed;
   Vector5 force = Vector5::Zero();
   Matrix5 stiffness = Matrix5::Zero();
   double energy = 0.0;
@@ -249,60 +247,78 @@ void evaluate_high_speed(const BearingModel& model, const Vector5& u, const doub
     // need α ≤ 0 (bearing_model.hpp); the ball then rides the outer race alone.
     const bool inner_possible = !(model.one_sided_groove && !(pz > 0.0));
 
-    double xr = 0.0, xz = 0.0;
-    double start[2][2];
-    starting_points(hs, pr, pz, start);
     const auto forces_at = [&](double r, double zz) {
-      return ball_forces<double>(hs, r, zz, pr, pz, inner_possible);
+      return ball_forces<double>(hs, w, r, zz, pr, pz, inner_possible);
     };
-    BallForces<double> best = forces_at(start[0][0], start[0][1]);
-    xr = start[0][0];
-    xz = start[0][1];
-    {
-      const BallForces<double> other = forces_at(start[1][0], start[1][1]);
-      if (residual_norm(other) < residual_norm(best)) {
-        best = other;
-        xr = start[1][0];
-        xz = start[1][1];
+    const auto dual_at = [&](double r, double zz) {
+      return ball_forces<Dual2>(hs, w, variable2(r, 0), variable2(zz, 1), Dual2(pr), Dual2(pz),
+                                inner_possible);
+    };
+    const auto dual_norm = [](const BallForces<Dual2>& d) {
+      return std::hypot(d.residual_z.value(), d.residual_r.value());
+    };
+    const auto dual_scale = [](const BallForces<Dual2>& d) {
+      return d.inner_load.value() + d.outer_load.value() + d.centrifugal.value();
+    };
+    // Newton on X with backtracking from (r, zz); the scale of the residual is the loads it
+    // balances. Each trial point's evaluation carries the Jacobian of the next step. True when
+    // converged.
+    const auto newton = [&](double& r, double& zz, BallForces<Dual2>& d) {
+      d = dual_at(r, zz);
+      for (int iteration = 0; iteration < 60; ++iteration) {
+        const double norm0 = dual_norm(d);
+        if (!std::isfinite(norm0)) return false;
+        if (norm0 <= 1e-13 * dual_scale(d)) return true;
+        Eigen::Matrix2d jac;
+        jac.row(0) = d.residual_z.derivatives().transpose();
+        jac.row(1) = d.residual_r.derivatives().transpose();
+        if (!(std::abs(jac.determinant()) > 0.0)) break;
+        const Eigen::Vector2d step =
+            jac.partialPivLu().solve(Eigen::Vector2d(-d.residual_z.value(), -d.residual_r.value()));
+        bool accepted = false;
+        for (double t = 1.0; t > 1e-4 && !accepted; t *= 0.5) {
+          BallForces<Dual2> trial = dual_at(r + t * step[0], zz + t * step[1]);
+          if (dual_norm(trial) < norm0) {
+            r += t * step[0];
+            zz += t * step[1];
+            d = trial;
+            accepted = true;
+          }
+        }
+        if (!accepted) break;
       }
-    }
+      // Stalled (round-off floor or a contact at its onset): accept a residual at round-off.
+      return dual_norm(d) <= 1e-9 * dual_scale(d);
+    };
+    // From the previous call's X (a dynamics step moves it little); cold, or when that does not
+    // converge, from the two starting points, keeping the best.
+    double xr = 0.0, xz = 0.0;
+    BallForces<Dual2> d;
+    bool converged = false;
     if (h.valid[static_cast<size_t>(j)] != 0) {
-      const BallForces<double> warm = forces_at(h.ball_radial[j], h.ball_axial[j]);
-      if (residual_norm(warm) < residual_norm(best)) {
-        best = warm;
-        xr = h.ball_radial[j];
-        xz = h.ball_axial[j];
+      xr = h.ball_radial[j];
+      xz = h.ball_axial[j];
+      converged = newton(xr, xz, d);
+    }
+    if (!converged) {
+      double start[2][2];
+      starting_points(hs, w, pr, pz, start);
+      bool have = h.valid[static_cast<size_t>(j)] != 0 && std::isfinite(dual_norm(d));
+      for (int k = 0; k < 2 && !converged; ++k) {
+        double r = start[k][0], zz = start[k][1];
+        BallForces<Dual2> candidate;
+        converged = newton(r, zz, candidate);
+        if (converged || !have || dual_norm(candidate) < dual_norm(d)) {
+          xr = r;
+          xz = zz;
+          d = candidate;
+          have = true;
+        }
       }
     }
+    const BallForces<double> best = forces_at(xr, xz);
     const bool free_ball =
         !(best.inner_load > 0.0) && !(best.outer_load > 0.0) && !(best.centrifugal > 0.0);
-    // Newton on X with backtracking; the scale of the residual is the loads it balances.
-    for (int iteration = 0; iteration < 60 && !free_ball; ++iteration) {
-      const BallForces<Dual2> d = ball_forces<Dual2>(hs, variable2(xr, 0), variable2(xz, 1),
-                                                     Dual2(pr), Dual2(pz), inner_possible);
-      Eigen::Matrix2d jac;
-      jac.row(0) = d.residual_z.derivatives().transpose();
-      jac.row(1) = d.residual_r.derivatives().transpose();
-      const Eigen::Vector2d rhs(-d.residual_z.value(), -d.residual_r.value());
-      const double det = jac.determinant();
-      if (!(std::abs(det) > 0.0)) break;
-      const Eigen::Vector2d step = jac.partialPivLu().solve(rhs);
-      const double norm0 = residual_norm(best);
-      double t = 1.0;
-      BallForces<double> trial = forces_at(xr + step[0], xz + step[1]);
-      while (!(residual_norm(trial) < norm0) && t > 1e-4) {
-        t *= 0.5;
-        trial = forces_at(xr + t * step[0], xz + t * step[1]);
-      }
-      const double moved = t * std::hypot(step[0], step[1]);
-      if (residual_norm(trial) < norm0 || moved == 0.0) {
-        xr += t * step[0];
-        xz += t * step[1];
-        best = trial;
-      }
-      const double scale = best.inner_load + best.outer_load + best.centrifugal;
-      if (residual_norm(best) <= 1e-13 * scale || moved <= 1e-16 * hs.element_diameter) break;
-    }
     h.ball_radial[j] = xr;
     h.ball_axial[j] = xz;
     h.valid[j] = 1;
@@ -334,10 +350,17 @@ void evaluate_high_speed(const BearingModel& model, const Vector5& u, const doub
     const Vector5 mt = (Vector5() << 0.0, 0.0, 0.0, -s, c).finished();
     force += best.ring_r * a + best.ring_z * bz + best.ring_moment * mt;
 
-    {
+    if (!jacobian) {
+      // Normal stiffness of the two contacts in series, dQ/dδ = 3Q/(2δ) each: exact at rest.
+      const double ki =
+          best.inner_deflection > 0.0 ? 1.5 * best.inner_load / best.inner_deflection : 0.0;
+      const double ko =
+          best.outer_deflection > 0.0 ? 1.5 * best.outer_load / best.outer_deflection : 0.0;
+      data.contact_stiffness[j] = ki > 0.0 && ko > 0.0 ? ki * ko / (ki + ko) : 0.0;
+    } else {
       // Implicit function theorem: X(P) from R(X, P) = 0; dg/dP = ∂g/∂P − ∂g/∂X (∂R/∂X)⁻¹ ∂R/∂P.
       const BallForces<Dual4> d =
-          ball_forces<Dual4>(hs, variable4(xr, 0), variable4(xz, 1), variable4(pr, 2),
+          ball_forces<Dual4>(hs, w, variable4(xr, 0), variable4(xz, 1), variable4(pr, 2),
                              variable4(pz, 3), inner_possible);
       Eigen::Matrix2d r_x, r_p;
       r_x << d.residual_z.derivatives().head<2>().transpose(),
@@ -365,7 +388,7 @@ void evaluate_high_speed(const BearingModel& model, const Vector5& u, const doub
       out.col(0) = a;
       out.col(1) = bz;
       out.col(2) = mt;
-      if (jacobian) stiffness += out * dg_dp * basis.transpose();
+      stiffness += out * dg_dp * basis.transpose();
     }
   }
   data.force = force;

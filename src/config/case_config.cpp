@@ -353,6 +353,30 @@ void read_bearing_connector(TableReader& t, const BodyIndex& bodies, model::Syst
     if (*slices < 1 || *slices > 1000) t.fail("roller_slices", "out of range", "1 to 1000");
     options.roller_slices = static_cast<int>(*slices);
   }
+  // Speed effects (bearing/high_speed.hpp): centrifugal and gyroscopic ball loads at the ring
+  // speed of every right-hand side.
+  if (t.boolean_or("speed_effects", false)) {
+    if (!geometry::is_ball_bearing(geometry.type)) {
+      t.fail("speed_effects",
+             "centrifugal and gyroscopic ball loads are modelled for ball bearings only",
+             "leave speed_effects out for a cylindrical_roller bearing");
+    }
+    if (system.bodies[static_cast<size_t>(c.outer_body)].speed_profile >= 0) {
+      t.fail("speed_effects",
+             "the high-speed ball kinematics assume a still outer ring, but the outer-ring body "
+             "turns",
+             "speed_effects with the inner ring turning and the outer ring still");
+    }
+    options.speed_effects = true;
+    if (const auto control = t.optional_choice("raceway_control", {"outer", "inner", "none"})) {
+      options.raceway_control = *control == "outer"   ? bearing::RacewayControl::outer
+                                : *control == "inner" ? bearing::RacewayControl::inner
+                                                      : bearing::RacewayControl::none;
+    }
+  } else if (t.has("raceway_control")) {
+    t.fail("raceway_control", "raceway control only matters with the ball speed effects",
+           "speed_effects = true, or leave raceway_control out");
+  }
   c.model = bearing::compile(geometry, options);
   c.cage_gamma = geometry::gamma(geometry, c.model.free_contact_angle);
 

@@ -356,12 +356,17 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
         if (damped) clearance_rate = data.clearance_rate[i];
       }
     }
+    bearing::BearingData& d = data.bearings[i];
+    if (c.model.high_speed.active) {
+      // Speed effects (bearing/high_speed.hpp): the balls' loads follow the ring speed now.
+      const surface::RingAngles angles = ring_angles(system, c, motion_time);
+      d.high_speed.ring_speed = std::abs(angles.inner_rate - angles.outer_rate);
+    }
     const double s = c.orientation;
     bearing::Vector5 u, u_dot;
     u << rel[0], rel[1], s * rel[2] + c.axial_offset, s * rel[3], s * rel[4];
     u_dot << rel_v[0], rel_v[1], s * rel_v[2], s * rel_v[3], s * rel_v[4];
     data.bearing_u[i] = u;
-    bearing::BearingData& d = data.bearings[i];
     const unsigned outputs =
         c.record_elements ? bearing::output_contact_angles : bearing::output_forces;
     bearing::evaluate(c.model, u, clearance, d, outputs, cage);

@@ -61,12 +61,17 @@ TEST(BearingEvaluate, AllocatesNothing) {
   u << 30e-6, 10e-6, 20e-6, 1e-5, 3e-5;
   const BearingModel ball = compile(reference::angular_contact_218());
   const BearingModel roller = compile(reference::cylindrical_roller_rail(10e-6));
+  ModelOptions fast_options;  // ball speed effects (high_speed.hpp): a Newton solve per ball
+  fast_options.speed_effects = true;
+  fast_options.ring_speed = 1000.0;
+  const BearingModel fast = compile(reference::angular_contact_218(), fast_options);
   const std::vector<double> ball_extra(static_cast<size_t>(ball.element_count), 1e-7);
   const std::vector<double> roller_extra(
       static_cast<size_t>(roller.element_count * roller.slice_count), 1e-7);
   for (unsigned outputs : {output_forces, output_jacobian, output_all}) {
     EXPECT_EQ(allocations_during(ball, u, {}, outputs, 0.0), 0);
     EXPECT_EQ(allocations_during(ball, u, ball_extra, outputs, 0.3), 0);
+    EXPECT_EQ(allocations_during(fast, u, ball_extra, outputs, 0.3), 0);
     EXPECT_EQ(allocations_during(roller, u, {}, outputs, 0.0), 0);
     EXPECT_EQ(allocations_during(roller, u, roller_extra, outputs, 0.3), 0);
   }

@@ -51,6 +51,20 @@ class ContactMonitor {
   /// Peak pressure at the inner (0) and outer (1) race contacts over all elements [Pa].
   std::array<double, 2> max_pressure(const BearingData& d) const {
     std::array<double, 2> peak{0.0, 0.0};
+    if (model_->law == ElementLaw::ball && model_->high_speed.active) {
+      // Speed effects: each race at its own load and contact angle (high_speed.hpp).
+      const HighSpeedData& h = d.high_speed;
+      for (size_t j = 0; j < h.inner_load.size(); ++j) {
+        const double q[2] = {h.inner_load[j], h.outer_load[j]};
+        const double angle[2] = {h.inner_contact_angle[j], h.outer_contact_angle[j]};
+        for (int r = 0; r < 2; ++r) {
+          if (!(q[r] > 0.0)) continue;
+          const double c = coefficient(r, std::cos(angle[r]));
+          peak[r] = std::max(peak[r], c * c * c * q[r]);
+        }
+      }
+      return {std::cbrt(peak[0]), std::cbrt(peak[1])};
+    }
     if (model_->law == ElementLaw::ball) {
       // The largest C(α_j)³ Q_j, then one cube root per race (x ↦ x^{1/3} is monotone): the
       // same peak as max C Q^{1/3}, without a cube root per ball.
@@ -103,6 +117,18 @@ class ContactMonitor {
   }
 
  private:
+  // C_r(cos α) of race r by Clenshaw on the tabulated series (p_max = C Q^{1/3}).
+  double coefficient(int r, double cos_alpha) const {
+    const double x = 2.0 * std::clamp(cos_alpha, 0.0, 1.0) - 1.0;
+    double b1 = 0.0, b2 = 0.0;
+    for (int m = kTerms - 1; m >= 1; --m) {
+      const double b0 = 2.0 * x * b1 - b2 + series_[r][m];
+      b2 = b1;
+      b1 = b0;
+    }
+    return x * b1 - b2 + series_[r][0];
+  }
+
   struct Predicate;
 
   double scan_zone(const Predicate& test, double seed) const {

@@ -68,6 +68,9 @@ struct HighSpeedModel {
 
 /// Per-ball results of the high-speed model (sized by make_data when the model is active).
 struct HighSpeedData {
+  /// Inner-ring speed for the next evaluate [rad/s]; < 0: the model's ring_speed. The dynamics
+  /// set it from the speed profiles at every right-hand side.
+  double ring_speed = -1.0;
   std::vector<double> ball_radial;          ///< X_r [m] (also the next call's starting point)
   std::vector<double> ball_axial;           ///< X_z [m]
   std::vector<double> inner_deflection;     ///< δ_i [m]

@@ -1,0 +1,124 @@
+// Ball speed effects through two independent paths: `raceway static` (statics Newton on the set,
+// analytic Jacobian by implicit differentiation) and `raceway modes` of a dynamics case with
+// `speed_effects = true` (its own equilibrium, the stiffness by differences of the generalised
+// forces) must give the same axial stiffness of one bearing under the same thrust at speed; at
+// rest the option changes nothing; at speed the natural frequencies move.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/cli_runner.hpp"
+
+namespace raceway::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string speed_case_path(const std::string& name, const std::string& text) {
+  const auto dir = fs::temp_directory_path() / ("raceway_se_cases_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto path = dir / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+const char* kSpindleBearing = R"(type = "angular_contact_ball"
+elements = 20
+element_diameter = "11.1125 mm"
+pitch_diameter = "90 mm"
+contact_angle = "15 deg"
+inner_groove_curvature = 0.52
+outer_groove_curvature = 0.53
+)";
+
+std::string static_case(const std::string& speed) {
+  return std::string("[bearing]\n") + kSpindleBearing +
+         "[load]\naxial = \"800 N\"\n[analysis]\nspeed = \"" + speed + "\"\n";
+}
+
+std::string dynamic_case(const std::string& speed, bool effects) {
+  return std::string(R"([simulation]
+duration = "0.01 s"
+sample_rate = "20 kHz"
+
+[[body]]
+name = "shaft"
+dofs = ["z"]
+mass = "2 kg"
+[body.speed]
+type = "constant"
+speed = ")") +
+         speed +
+         R"("
+
+[[load]]
+type = "force"
+body = "shaft"
+z = "800 N"
+
+[[connector]]
+type = "bearing"
+name = "spindle"
+between = ["shaft", "ground"]
+positions = ["0 mm", "0 mm"]
+orientation = "+z"
+)" + (effects ? "speed_effects = true\n" : "") +
+         "[connector.bearing]\n" + kSpindleBearing;
+}
+
+TEST(SpeedEffects, ModesOfTheDynamicsMatchTheStaticStiffnessAtSpeed) {
+  for (const std::string speed : {"0 rpm", "15000 rpm", "30000 rpm"}) {
+    const auto s = run_cli("static '" + speed_case_path("s.toml", static_case(speed)) + "' --json");
+    ASSERT_EQ(s.exit_code, 0) << s.err;
+    const auto sj = nlohmann::json::parse(s.out);
+    const double k_static = sj["stiffness"][2][2];
+    const auto m =
+        run_cli("modes '" + speed_case_path("d.toml", dynamic_case(speed, true)) + "' --json");
+    ASSERT_EQ(m.exit_code, 0) << m.err;
+    const auto mj = nlohmann::json::parse(m.out);
+    const double k_modes = mj["stiffness"][0][0];
+    EXPECT_NEAR(k_modes, k_static, 1e-5 * k_static) << speed;
+  }
+}
+
+TEST(SpeedEffects, AtRestTheOptionChangesNothingAndAtSpeedTheFrequencyMoves) {
+  const auto modes_frequency = [](const std::string& speed, bool effects) {
+    const auto r = run_cli(
+        "modes '" + speed_case_path(effects ? "e.toml" : "n.toml", dynamic_case(speed, effects)) +
+        "' --json");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return r.exit_code == 0 ? nlohmann::json::parse(r.out)["modes"][0]["frequency"].get<double>()
+                            : 0.0;
+  };
+  const double rest_plain = modes_frequency("0 rpm", false);
+  EXPECT_NEAR(modes_frequency("0 rpm", true), rest_plain, 1e-7 * rest_plain);
+  // Massless balls: the speed does not enter the stiffness.
+  EXPECT_NEAR(modes_frequency("30000 rpm", false), rest_plain, 1e-7 * rest_plain);
+  EXPECT_GT(std::abs(modes_frequency("30000 rpm", true) - rest_plain), 0.01 * rest_plain);
+}
+
+TEST(SpeedEffects, BadInputNamesTheKey) {
+  std::string roller = dynamic_case("3000 rpm", true);
+  roller = roller.substr(0, roller.find("[connector.bearing]")) +
+           "[connector.bearing]\ncatalogue = \"F-803419.ZL\"\n";
+  auto r = run_cli("run '" + speed_case_path("r.toml", roller) + "' -o /dev/null");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("connector[0].speed_effects = true: centrifugal"), std::string::npos)
+      << r.err;
+  std::string control = dynamic_case("3000 rpm", false);
+  control.replace(control.find("[connector.bearing]"), 19,
+                  "raceway_control = \"inner\"\n[connector.bearing]");
+  r = run_cli("run '" + speed_case_path("c.toml", control) + "' -o /dev/null");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("connector[0].raceway_control = \"inner\": raceway control only"),
+            std::string::npos)
+      << r.err;
+}
+
+}  // namespace
+}  // namespace raceway::test
