@@ -104,6 +104,7 @@ target_link_libraries(raceway_cli PRIVATE raceway CLI11::CLI11 nlohmann_json::nl
 install(TARGETS raceway_cli RUNTIME DESTINATION bin)
 install(FILES python/raceway_report.py python/raceway_dataset.py python/raceway_sweep_plot.py
         DESTINATION share/raceway)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/python.cmake)  # `import raceway` (docs/python.md)
 
 if(RACEWAY_BUILD_TESTS)
   enable_testing()

@@ -22,6 +22,9 @@ packages=(
   ninja-build           # build tool: scripts/test.sh builds with Ninja when present
   python3-matplotlib    # `raceway report` figures (drawn by /usr/bin/python3)
   python3-h5py          # reading results files from Python (docs/results.md)
+  pybind11-dev          # the Python module `import raceway` (optional: skipped if absent)
+  python3-dev python3-numpy  # building it against /usr/bin/python3; its arrays
+  python3-pytest        # the Python API tests (tests/python)
 )
 
 missing=()

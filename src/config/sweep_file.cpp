@@ -380,6 +380,29 @@ std::uint64_t fnv1a(std::string_view bytes, std::uint64_t seed) {
   return h;
 }
 
+std::string override_case_text(const std::string& case_text, const std::string& origin,
+                               const std::string& key, const std::string& value_toml) {
+  const std::vector<KeySegment> path = parse_key(key);
+  if (path.empty()) {
+    throw InputError({origin, 0}, key, value_toml, "not a dotted key path",
+                     "keys of the case joined by '.', [i] or [NAME] for an entry of an array of "
+                     "tables (the entry whose name is NAME), e.g. \"body[0].speed.speed\" or "
+                     "\"connector[front].preload\"");
+  }
+  // The value is parsed as the right-hand side of a one-key document, as a sweep's values are.
+  const toml::table holder =
+      parse_toml_text("value = " + value_toml + "\n", "<value of " + key + ">");
+  const toml::node* value = holder.get("value");
+  toml::table table = parse_toml_text(case_text, origin);
+  const OverrideProblem problem = apply_override(table, path, *value);
+  if (!problem.problem.empty()) {
+    throw InputError({origin, 0}, key, value_toml, problem.problem, problem.valid);
+  }
+  std::ostringstream out;
+  out << table << "\n";
+  return out.str();
+}
+
 std::string SweepPlan::case_description(std::size_t index) const {
   std::string s = fmt::format("case {}", index);
   std::string inner;

@@ -80,6 +80,7 @@ SweepSummary run_local(const config::SweepPlan& plan, const std::string& output,
         ++recorded;
       }
       progress.update(store.done(), store.failed());
+      if (options.poll) options.poll();
     }
   } catch (...) {
     join();  // the journal holds what finished; a rerun resumes from it

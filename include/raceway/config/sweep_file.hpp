@@ -143,6 +143,14 @@ SweepPlan read_sweep(const std::string& path, const RecordedChannels& recorded_c
 SweepPlan read_sweep_text(const std::string& text, const std::string& path,
                           const RecordedChannels& recorded_channels);
 
+/// `case_text` with `value_toml` (TOML text of one value: "\"20 N\"", "3", "[1, 2]") written over
+/// the node at `key` exactly as a sweep axis writes it ("connector[front].preload"; every table
+/// and array on the way must exist, only the last key may be new). Throws InputError naming
+/// `origin`, the key and the value for a malformed key or a path the case does not have; the
+/// result is not validated as a case (read_case_text does that). Comments are not kept.
+std::string override_case_text(const std::string& case_text, const std::string& origin,
+                               const std::string& key, const std::string& value_toml);
+
 /// 64-bit FNV-1a of a byte string.
 std::uint64_t fnv1a(std::string_view bytes, std::uint64_t seed = 0xcbf29ce484222325ull);
 

@@ -4,6 +4,7 @@
 // as each case finishes, the HDF5 snapshot OUT is rewritten from plan + journal.
 #pragma once
 
+#include <functional>
 #include <string>
 
 namespace raceway::config {
@@ -18,6 +19,10 @@ struct SweepOptions {
   bool restart = false;  ///< discard an existing journal instead of resuming it
   bool quiet = false;    ///< no progress lines on stderr
   bool json = false;     ///< summary as JSON on stdout (printed by the caller)
+  /// Called by run_local on its recording thread between batches (at most 250 ms apart); an
+  /// exception it throws stops the sweep as a failure does: the journal keeps what finished
+  /// (the Python module stops on Ctrl-C this way). Empty = never stops.
+  std::function<void()> poll;
 };
 
 /// What a finished (or resumed) sweep did, for the summary.

@@ -1,0 +1,238 @@
+"""The Python API against the CLI of the same build (issue 18 item 3): the same numbers, no file
+written by a run, errors that name the key, bounded memory over many runs."""
+
+import math
+import os
+import resource
+
+import numpy as np
+import pytest
+
+import raceway
+from conftest import SOURCE, TINY_CASE, cli, cli_json
+
+
+def test_run_gives_the_arrays_of_the_cli_run(tiny_case_file, tmp_path):
+    out = tmp_path / "cli.h5"
+    cli("run", tiny_case_file, "-o", out, "--quiet")
+    from_cli = raceway.load(out)
+    results = raceway.run(raceway.Case.from_file(tiny_case_file))
+    assert results.names == from_cli.names
+    assert results.units == from_cli.units
+    assert np.array_equal(results.time, from_cli.time)
+    for name in results:
+        assert np.array_equal(results[name], from_cli[name]), name
+    assert results.config_text == from_cli.config_text
+    assert results.complete and len(results.time) == 201  # 20 ms at 10 kHz, t = 0 included
+
+
+def test_a_run_writes_no_file_and_its_arrays_are_views_into_the_results(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    results = raceway.run(raceway.Case(TINY_CASE, str(tmp_path / "tiny.toml")))
+    assert os.listdir(tmp_path) == []
+    x = results["shaft.x"]
+    assert x.base is results and results.time.base is results
+    # The same memory each time: a view of the recorded column, not a copy.
+    assert x.__array_interface__["data"][0] == results["shaft.x"].__array_interface__["data"][0]
+    assert not x.flags.writeable
+    with pytest.raises(ValueError):
+        x[0] = 1.0
+
+
+def test_to_hdf5_writes_the_file_the_cli_writes(tiny_case_file, tmp_path):
+    raceway.run(raceway.Case.from_file(tiny_case_file)).to_hdf5(tmp_path / "py.h5")
+    cli("run", tiny_case_file, "-o", tmp_path / "cli.h5", "--quiet")
+    a, b = raceway.load(tmp_path / "py.h5"), raceway.load(tmp_path / "cli.h5")
+    assert a.names == b.names
+    for name in a:
+        assert np.array_equal(a[name], b[name]), name
+    ignore = {"wall_time"}
+    assert {k: v for k, v in a.numeric_attributes.items() if k not in ignore} == \
+        {k: v for k, v in b.numeric_attributes.items() if k not in ignore}
+    assert a.text_attributes == b.text_attributes
+
+
+def test_a_dict_case_runs_as_its_file(tiny_case_file):
+    case = raceway.Case.from_file(tiny_case_file)
+    again = raceway.Case.from_dict(case.to_dict(), origin=str(tiny_case_file))
+    a, b = raceway.run(case), raceway.run(again)
+    for name in a:
+        assert np.array_equal(a[name], b[name]), name
+
+
+def test_set_uses_the_sweep_key_paths(tiny_case_file):
+    case = raceway.Case.from_file(tiny_case_file)
+    case.set("connector[front].preload", "20 N").set("simulation.duration", 0.005)
+    d = case.to_dict()
+    assert d["connector"][0]["preload"] == "20 N" and d["connector"][1]["preload"] == "10 N"
+    r = raceway.run(case)
+    assert math.isclose(r.time[-1], 0.005, rel_tol=1e-12)
+
+
+def test_errors_carry_the_key_and_the_cli_message(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text(TINY_CASE.replace('mass = "5.5 kg"', 'mass = "5.5 m"'))
+    code, _, stderr = cli("run", bad, "-o", tmp_path / "x.h5", "--quiet", check=False)
+    assert code == 2
+    with pytest.raises(raceway.InputError) as e:
+        raceway.Case.from_file(bad).validate()
+    assert isinstance(e.value, ValueError)
+    assert e.value.key == "body[0].mass" or e.value.key.endswith("mass")
+    assert e.value.file == str(bad) and e.value.line > 0
+    assert str(e.value) in stderr
+    assert not (tmp_path / "x.h5").exists()
+
+
+def test_set_on_a_missing_entry_names_the_valid_ones(tiny_case_file):
+    case = raceway.Case.from_file(tiny_case_file)
+    with pytest.raises(raceway.InputError) as e:
+        case.set("connector[frnot].preload", "20 N")
+    assert e.value.key == "connector[frnot].preload"
+    assert '"front"' in e.value.valid and '"rear"' in e.value.valid
+    with pytest.raises(raceway.InputError) as e:
+        case.set("simulation..duration", "1 s")
+    assert e.value.key == "simulation..duration"
+
+
+def test_wrong_types_and_units_raise_not_crash(tiny_case_file):
+    with pytest.raises(TypeError):
+        raceway.run(42)
+    with pytest.raises(raceway.InputError) as e:
+        raceway.run(raceway.Case.from_file(tiny_case_file), duration="3 kg")
+    assert e.value.key == "duration"
+    with pytest.raises(raceway.InputError) as e:
+        raceway.frequencies("SKF 6205-2RS JEM", speed=[1, 2])
+    assert e.value.key == "speed"
+    with pytest.raises(raceway.InputError):
+        raceway.Case.from_dict({"simulation": {"duration": "1 s"}, "bodyy": []}).validate()
+    with pytest.raises(TypeError):
+        raceway.Case.from_dict({"simulation": {"duration": object()}})
+
+
+def test_closed_results_refuse_access_and_keep_views_valid(tiny_case_file):
+    r = raceway.run(raceway.Case.from_file(tiny_case_file))
+    x = r["shaft.x"]
+    first = float(x[0])
+    r.close()
+    with pytest.raises(ValueError):
+        r["shaft.x"]
+    with pytest.raises(ValueError):
+        r.time
+    assert float(x[0]) == first  # the view keeps the buffer alive
+    with pytest.raises(KeyError):
+        raceway.run(raceway.Case.from_file(tiny_case_file))["no.such"]
+
+
+SWEEP = """
+[sweep]
+base = "tiny.toml"
+
+[[sweep.axis]]
+key = "connector[front].preload"
+values = ["10 N", "30 N", "60 N"]
+
+[[sweep.output]]
+name = "x_p2p"
+type = "peak_to_peak"
+signal = "shaft.x"
+
+[[sweep.output]]
+name = "max_load"
+type = "max_element_load"
+bearing = "front"
+"""
+
+
+def test_a_sweep_from_python_equals_the_cli_sweep(tiny_case_file, tmp_path):
+    sweep_file = tmp_path / "sweep.toml"
+    sweep_file.write_text(SWEEP)
+    cli("sweep", sweep_file, "-o", tmp_path / "cli.h5", "--quiet", "--jobs", "2")
+    from_cli = raceway.Dataset.load(tmp_path / "cli.h5")
+    d = raceway.sweep(sweep_file, jobs=2)
+    assert d.case_count == 3
+    for name in ("x_p2p", "max_load"):
+        assert np.array_equal(d.outputs[name], from_cli.outputs[name]), name
+    assert np.array_equal(d.parameters["connector[front].preload"], [10.0, 30.0, 60.0])
+    # The same from a dict with the base case given as a Case.
+    as_dict = {"sweep": {"base": raceway.Case.from_file(tiny_case_file)},
+               "sweep_axes": None}
+    del as_dict["sweep_axes"]
+    import tomllib
+    tables = tomllib.loads(SWEEP)
+    tables["sweep"]["base"] = raceway.Case.from_file(tiny_case_file)
+    d2 = raceway.sweep(tables, jobs=1)
+    assert np.array_equal(d2.outputs["x_p2p"], from_cli.outputs["x_p2p"])
+    cols = d2.columns()
+    assert set(cols) >= {"x_p2p", "max_load", "connector[front].preload", "status"}
+
+
+def _rss_kib():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * (resource.getpagesize() // 1024)
+
+
+# A mass on a spring (1 DOF, 1 kHz natural frequency): a run costs well under a millisecond.
+OSCILLATOR = """
+[simulation]
+duration = "2 ms"
+sample_rate = "10 kHz"
+[[body]]
+name = "mass"
+dofs = ["x"]
+mass = "1 kg"
+[[connector]]
+type = "spring_damper"
+name = "spring"
+between = ["mass", "ground"]
+dofs = ["x"]
+stiffness = "3.9478e7 N/m"
+damping = "10 N*s/m"
+[[load]]
+type = "force"
+body = "mass"
+x = "1 N"
+"""
+
+
+def test_memory_is_bounded_over_1000_runs():
+    case = raceway.Case(OSCILLATOR, "<oscillator>")
+    for _ in range(100):
+        raceway.run(case)["mass.x"]
+    before = _rss_kib()
+    for _ in range(900):
+        raceway.run(case)["mass.x"]
+    grown = _rss_kib() - before
+    # A leak of one run's results (21 samples x a few channels, > 1 kB with the attributes and
+    # the case text) would grow it by > 1 MB; allocator noise stays far below.
+    assert grown < 1024, f"RSS grew by {grown} KiB over 900 runs"
+
+
+def test_frequencies_catalogue_and_modes_match_the_cli(tiny_case_file):
+    f = raceway.frequencies("SKF 6205-2RS JEM", "1797 rpm")
+    j = cli_json("freq", "SKF 6205-2RS JEM", "--speed", "1797 rpm")
+    assert f == j
+    names = [b["name"] for b in raceway.catalogue()]
+    assert names == [b["name"] for b in cli_json("catalogue")["bearings"]]
+    m = raceway.modes(raceway.Case.from_file(tiny_case_file))
+    mj = cli_json("modes", tiny_case_file)
+    assert np.array_equal(m.frequency, [mode["frequency"] for mode in mj["modes"]])
+
+
+def test_static_matches_the_cli():
+    path = SOURCE / "examples" / "static_deep_groove_radial.toml"
+    s = raceway.static(path)
+    j = cli_json("static", path)
+    assert np.allclose(s.stiffness, np.array(j["stiffness"]), rtol=0, atol=0)
+    loads = [e["load"] for e in j["elements"]]
+    assert np.array_equal(np.concatenate([b.element_load for b in s.bearings]), loads)
+
+
+def test_spectrum_of_a_sine_reads_its_amplitude():
+    fs, f0, a = 10000.0, 250.0, 0.3  # bin-centred: 250 Hz = 100 bins of 2.5 Hz
+    t = np.arange(4000) / fs
+    s = raceway.signal.spectrum(a * np.sin(2 * np.pi * f0 * t), "10 kHz")
+    k = int(np.argmax(s.value))
+    assert s.frequency[k] == f0
+    assert math.isclose(s.value[k], a, rel_tol=2e-4)  # flattop: within 0.02 %
+    st = raceway.signal.statistics(a * np.sin(2 * np.pi * f0 * t))
+    assert math.isclose(st["rms"], a / math.sqrt(2), rel_tol=1e-9)
