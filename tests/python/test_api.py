@@ -236,3 +236,19 @@ def test_spectrum_of_a_sine_reads_its_amplitude():
     assert math.isclose(s.value[k], a, rel_tol=2e-4)  # flattop: within 0.02 %
     st = raceway.signal.statistics(a * np.sin(2 * np.pi * f0 * t))
     assert math.isclose(st["rms"], a / math.sqrt(2), rel_tol=1e-9)
+
+
+def test_ctrl_c_stops_a_run_with_keyboard_interrupt():
+    import signal
+    import threading
+    import time
+    case = raceway.Case(TINY_CASE, "<tiny>")
+    # 100 s of the tiny case would take several seconds; Ctrl-C (SIGINT to this process, from
+    # another thread while the run holds the main one) must stop it at once.
+    timer = threading.Timer(0.2, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    started = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        raceway.run(case, duration="100 s")
+    timer.join()
+    assert time.monotonic() - started < 0.2 + 0.5
