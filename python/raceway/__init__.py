@@ -300,10 +300,13 @@ def frequencies(bearing, speed, outer_speed=None, contact_angle=None):
     return Record(_native().frequencies(os.fspath(bearing), speed, outer_speed, contact_angle))
 
 
-def contact(bearing, load):
-    """Hertz contact of the most loaded element of `bearing` under a radial `load`... (see
-    docs/python.md: not bound yet; use `raceway contact`)."""
-    raise NotImplementedError("raceway.contact is not bound yet: use `raceway contact --json`")
+def contact(bearing, load, contact_angle=None, method="exact"):
+    """Hertz contact of one rolling element under the normal load `load` ("1000 N" or N) on the
+    inner and outer raceway, as `raceway contact --json`: inner/outer with a, b [m] (semi-axes;
+    rollers: half length, half-width), approach [m], max_pressure [Pa], stiffness_constant;
+    method "exact" (elliptic integrals) or "hamrock_brewe" (fits); contact_angle for balls
+    (default the free one)."""
+    return Record(_native().contact(os.fspath(bearing), load, contact_angle, method))
 
 
 def catalogue():

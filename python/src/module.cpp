@@ -33,6 +33,8 @@
 #include "raceway/config/catalogue.hpp"
 #include "raceway/config/static_case.hpp"
 #include "raceway/config/sweep_file.hpp"
+#include "raceway/contact/hertz_point.hpp"
+#include "raceway/contact/line_contact.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/core/units.hpp"
 #include "raceway/geometry/bearing_geometry.hpp"
@@ -520,6 +522,81 @@ py::object frequencies(const std::string& name, const py::object& speed,
   return to_python(j);
 }
 
+// `raceway contact BEARING --load Q [--contact-angle A] [--method M] --json` (cmd_contact.cpp):
+// Hertz contact of one element on the inner and outer raceway, the same keys.
+nlohmann::json point_json(const contact::PointContact& c, const contact::PointContactState& s) {
+  return {{"curvature_sum", c.curvature.sum},
+          {"curvature_difference", c.curvature.difference},
+          {"ellipticity", c.ellipse.ellipticity},
+          {"a", s.a},
+          {"b", s.b},
+          {"approach", s.approach},
+          {"max_pressure", s.max_pressure},
+          {"stiffness_constant", c.stiffness_constant}};
+}
+
+nlohmann::json line_json(const contact::LineContact& c, const contact::LineContactState& s) {
+  return {{"curvature_sum", 1.0 / c.effective_radius},
+          {"curvature_difference", 1.0},
+          {"ellipticity", nullptr},
+          {"a", 0.5 * c.length},
+          {"b", s.half_width},
+          {"approach", s.approach},
+          {"max_pressure", s.max_pressure},
+          {"stiffness_constant", c.stiffness_constant}};
+}
+
+py::object contact_of(const std::string& name, const py::object& load_value,
+                      const py::object& contact_angle, const std::string& method) {
+  const geometry::BearingGeometry bearing = config::resolve_bearing(name);
+  const double load = quantity(load_value, units::Dimension::force, "load");
+  if (!(load >= 0.0)) {
+    throw InputError(kPython, "load", py::repr(load_value).cast<std::string>(),
+                     "a contact load cannot be negative (a contact cannot pull)", "a force >= 0");
+  }
+  if (method != "exact" && method != "hamrock_brewe") {
+    throw InputError(kPython, "method", "\"" + method + "\"", "not a method",
+                     "\"exact\" or \"hamrock_brewe\"");
+  }
+  nlohmann::json out = {{"bearing", bearing.name}, {"load", load}};
+  if (geometry::is_ball_bearing(bearing.type)) {
+    double angle = bearing.contact_angle;
+    if (!contact_angle.is_none()) {
+      angle = quantity(contact_angle, units::Dimension::angle, "contact_angle");
+      if (!(angle >= 0.0 && angle < units::pi / 2.0)) {
+        throw InputError(kPython, "contact_angle", py::repr(contact_angle).cast<std::string>(),
+                         "out of range", "an angle in [0 deg, 90 deg)");
+      }
+    }
+    const auto c = contact::ball_race_contacts(
+        bearing, angle,
+        method == "exact" ? contact::HertzMethod::exact : contact::HertzMethod::hamrock_brewe);
+    const auto si = contact::evaluate(c.inner, load);
+    const auto so = contact::evaluate(c.outer, load);
+    out["contact_angle"] = angle;
+    out["method"] = method;
+    out["load_deflection_exponent"] = 1.5;
+    out["inner"] = point_json(c.inner, si);
+    out["outer"] = point_json(c.outer, so);
+    out["stiffness_constant_series"] = c.stiffness_constant_series;
+    out["total_approach"] = si.approach + so.approach;
+    return to_python(out);
+  }
+  if (!contact_angle.is_none()) {
+    throw InputError(kPython, "contact_angle", py::repr(contact_angle).cast<std::string>(),
+                     "a cylindrical roller bearing has no contact angle", "leave it out");
+  }
+  const auto c = contact::roller_race_contacts(bearing);
+  const auto si = contact::evaluate(c.inner, load);
+  const auto so = contact::evaluate(c.outer, load);
+  out["load_deflection_exponent"] = contact::palmgren_exponent;
+  out["inner"] = line_json(c.inner, si);
+  out["outer"] = line_json(c.outer, so);
+  out["stiffness_constant_series"] = c.stiffness_constant_series;
+  out["total_approach"] = si.approach + so.approach;
+  return to_python(out);
+}
+
 py::list catalogue() {
   py::list out;
   for (const auto& b : config::Catalogue::builtin().entries()) {
@@ -803,6 +880,8 @@ PYBIND11_MODULE(_raceway, m) {
   m.def("frequencies", &rp::frequencies, py::arg("bearing"), py::arg("speed"),
         py::arg("outer_speed") = py::none(), py::arg("contact_angle") = py::none());
   m.def("catalogue", &rp::catalogue);
+  m.def("contact", &rp::contact_of, py::arg("bearing"), py::arg("load"),
+        py::arg("contact_angle") = py::none(), py::arg("method") = "exact");
   m.def(
       "spectrum",
       [](const py::object& x, const py::object& fs, const std::optional<std::string>& window) {

@@ -211,6 +211,11 @@ def test_frequencies_catalogue_and_modes_match_the_cli(tiny_case_file):
     f = raceway.frequencies("SKF 6205-2RS JEM", "1797 rpm")
     j = cli_json("freq", "SKF 6205-2RS JEM", "--speed", "1797 rpm")
     assert f == j
+    for bearing in ("SKF 6205-2RS JEM", "F-803419.ZL"):  # a ball and a roller bearing
+        assert raceway.contact(bearing, "500 N") == cli_json("contact", bearing, "--load", "500 N")
+    with pytest.raises(raceway.InputError) as e:
+        raceway.contact("SKF 6205-2RS JEM", "-5 N")
+    assert e.value.key == "load"
     names = [b["name"] for b in raceway.catalogue()]
     assert names == [b["name"] for b in cli_json("catalogue")["bearings"]]
     m = raceway.modes(raceway.Case.from_file(tiny_case_file))
