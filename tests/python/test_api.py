@@ -257,3 +257,27 @@ def test_ctrl_c_stops_a_run_with_keyboard_interrupt():
         raceway.run(case, duration="100 s")
     timer.join()
     assert time.monotonic() - started < 0.2 + 0.5
+
+
+def test_diagnose_gives_the_cli_diagnosis(tmp_path):
+    # Outer-race impacts: a 3 kHz resonance struck at BPFO of the 6205 at 1797 rpm (107.4 Hz)
+    # with 1 % random slip (a bearing's impacts are not exactly periodic: Randall & Antoni 2011;
+    # cepstral pre-whitening removes an exactly periodic train), in noise; 2 s at 12 kHz.
+    fs = 12000.0
+    bpfo = raceway.frequencies("SKF 6205-2RS JEM", "1797 rpm")["fault_frequencies"]["outer"]
+    t = np.arange(24000) / fs
+    rng = np.random.default_rng(7)
+    x = rng.normal(0.0, 0.2, t.size)
+    t0 = 0.0
+    while t0 < t[-1]:
+        late = t >= t0
+        x[late] += np.exp(-800.0 * (t[late] - t0)) * np.sin(2 * np.pi * 3000.0 * (t[late] - t0))
+        t0 += (1.0 + 0.01 * rng.normal()) / bpfo
+    path = tmp_path / "record.csv"
+    np.savetxt(path, x, fmt="%.17g", header="x", comments="")
+    d = raceway.diagnose(x, fs, "SKF 6205-2RS JEM", "1797 rpm")
+    j = cli_json("diagnose", path, "--signal", "x", "--sample-rate", "12 kHz",
+                 "--bearing", "SKF 6205-2RS JEM", "--speed", "1797 rpm")
+    assert d["verdict"] == "outer"
+    assert {k: v for k, v in d.items() if k != "input"} == \
+        {k: v for k, v in j.items() if k in d and k != "input"}
