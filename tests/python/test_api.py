@@ -262,10 +262,10 @@ def test_ctrl_c_stops_a_run_with_keyboard_interrupt():
 def test_diagnose_gives_the_cli_diagnosis(tmp_path):
     # Outer-race impacts: a 3 kHz resonance struck at BPFO of the 6205 at 1797 rpm (107.4 Hz)
     # with 1 % random slip (a bearing's impacts are not exactly periodic: Randall & Antoni 2011;
-    # cepstral pre-whitening removes an exactly periodic train), in noise; 2 s at 12 kHz.
+    # cepstral pre-whitening removes an exactly periodic train), in noise; 1 s at 12 kHz.
     fs = 12000.0
     bpfo = raceway.frequencies("SKF 6205-2RS JEM", "1797 rpm")["fault_frequencies"]["outer"]
-    t = np.arange(24000) / fs
+    t = np.arange(12000) / fs
     rng = np.random.default_rng(7)
     x = rng.normal(0.0, 0.2, t.size)
     t0 = 0.0
@@ -281,3 +281,23 @@ def test_diagnose_gives_the_cli_diagnosis(tmp_path):
     assert d["verdict"] == "outer"
     assert {k: v for k, v in d.items() if k != "input"} == \
         {k: v for k, v in j.items() if k in d and k != "input"}
+
+
+def test_runs_in_threads_give_the_serial_arrays():
+    from concurrent.futures import ThreadPoolExecutor
+    cases = [raceway.Case(TINY_CASE, "<tiny>").set("connector[front].preload", f"{p} N")
+             for p in (10, 20)]
+    serial = [raceway.run(c)["shaft.x"] for c in cases]
+    with ThreadPoolExecutor(2) as pool:  # the GIL is released: both run at once
+        threaded = list(pool.map(lambda c: raceway.run(c)["shaft.x"], cases))
+    for a, b in zip(serial, threaded):
+        assert np.array_equal(a, b)
+    assert not np.array_equal(serial[0], serial[1])
+
+
+def test_dataset_to_frame_has_one_row_per_case(tiny_case_file, tmp_path):
+    pandas = pytest.importorskip("pandas")
+    sweep_file = tmp_path / "sweep.toml"
+    sweep_file.write_text(SWEEP)
+    frame = raceway.sweep(sweep_file, jobs=1).to_frame()
+    assert isinstance(frame, pandas.DataFrame) and len(frame) == 3
