@@ -301,3 +301,26 @@ def test_dataset_to_frame_has_one_row_per_case(tiny_case_file, tmp_path):
     sweep_file.write_text(SWEEP)
     frame = raceway.sweep(sweep_file, jobs=1).to_frame()
     assert isinstance(frame, pandas.DataFrame) and len(frame) == 3
+
+
+def test_invalid_objects_raise_python_errors(tmp_path):
+    with pytest.raises(TypeError):
+        raceway.Results()  # made by run and load only
+    with pytest.raises(raceway.InputError):
+        raceway.load(tmp_path / "missing.h5")
+    (tmp_path / "not.h5").write_text("not HDF5")
+    with pytest.raises(raceway.InputError):
+        raceway.load(tmp_path / "not.h5")
+    with pytest.raises(raceway.InputError) as e:
+        raceway.signal.spectrum(np.zeros((4, 4)), 1000.0)
+    assert e.value.key == "x"
+    with pytest.raises(raceway.InputError):
+        raceway.signal.psd(["a", "b"], 1000.0)
+    with pytest.raises(raceway.InputError) as e:
+        raceway.signal.spectrum(np.zeros(64), "-3 Hz")
+    assert e.value.key == "fs"
+    with pytest.raises(raceway.InputError) as e:
+        raceway.signal.envelope(np.zeros(4096), 1000.0, band=("100 Hz", "900 Hz"))
+    assert e.value.key == "band"
+    with pytest.raises(raceway.InputError):
+        raceway.frequencies("no such bearing", "1000 rpm")
