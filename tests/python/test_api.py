@@ -324,3 +324,16 @@ def test_invalid_objects_raise_python_errors(tmp_path):
     assert e.value.key == "band"
     with pytest.raises(raceway.InputError):
         raceway.frequencies("no such bearing", "1000 rpm")
+
+
+def test_curve_matches_the_cli():
+    path = SOURCE / "examples" / "static_esa_hard_preload.toml"
+    c = raceway.curve(path, start="-200 N", stop="200 N", points=21)
+    j = cli_json("curve", path, "--from", "-200 N", "--to", "200 N", "--points", "21")
+    assert np.array_equal(c.load, [p["load"] for p in j["points"]])
+    assert np.array_equal(c.deflection, [p["deflection"] for p in j["points"]])
+    assert np.array_equal(c.stiffness, [p["stiffness"] for p in j["points"]])
+    assert c.linearised_stiffness == j["linearised_stiffness"]
+    assert [t["kind"] for t in c.transitions] == [t["kind"] for t in j["transitions"]]
+    as_dict = raceway.curve(__import__("tomllib").loads(path.read_text()), "-200 N", "200 N", 21)
+    assert np.array_equal(as_dict.deflection, c.deflection)
