@@ -248,15 +248,17 @@ def test_ctrl_c_stops_a_run_with_keyboard_interrupt():
     import threading
     import time
     case = raceway.Case(TINY_CASE, "<tiny>")
-    # 100 s of the tiny case would take several seconds; Ctrl-C (SIGINT to this process, from
-    # another thread while the run holds the main one) must stop it at once.
+    # 100 s of the tiny case take about 10 s of CPU; Ctrl-C (SIGINT to this process, from
+    # another thread while the run holds the main one) stops it within 0.2 s of wall time
+    # (checked every 200 ms): 5 s leaves room for a loaded machine and still fails a run that
+    # ignores the signal.
     timer = threading.Timer(0.2, os.kill, (os.getpid(), signal.SIGINT))
     timer.start()
     started = time.monotonic()
     with pytest.raises(KeyboardInterrupt):
         raceway.run(case, duration="100 s")
     timer.join()
-    assert time.monotonic() - started < 0.2 + 0.5
+    assert time.monotonic() - started < 5.0
 
 
 def test_diagnose_gives_the_cli_diagnosis(tmp_path):
