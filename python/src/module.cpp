@@ -269,6 +269,8 @@ std::shared_ptr<Results> run_case_text(const std::string& text, const std::strin
 void write_run_hdf5(const Results& r, const std::string& path) {
   r.check_open();
   if (!r.from_run) throw py::value_error("to_hdf5: only for the results of a run");
+  // As `raceway run -o`: not over the case file, not a directory, a regular file.
+  io::check_output_path(path, io::OutputKind::hdf5, {r.metadata.config_path}, "path");
   io::ResultsWriter writer(path, r.data.channels, r.metadata, io::ResultsFormat::hdf5);
   for (const auto& a : r.attributes) {
     if (a.is_text) {

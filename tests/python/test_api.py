@@ -50,6 +50,9 @@ def test_to_hdf5_writes_the_file_the_cli_writes(tiny_case_file, tmp_path):
     assert {k: v for k, v in a.numeric_attributes.items() if k not in ignore} == \
         {k: v for k, v in b.numeric_attributes.items() if k not in ignore}
     assert a.text_attributes == b.text_attributes
+    with pytest.raises(raceway.InputError):  # never over the case it ran
+        raceway.run(raceway.Case.from_file(tiny_case_file)).to_hdf5(tiny_case_file)
+    assert "[simulation]" in tiny_case_file.read_text()
 
 
 def test_a_dict_case_runs_as_its_file(tiny_case_file):
