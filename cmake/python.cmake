@@ -64,21 +64,37 @@ if(RACEWAY_PYTHON_MODULE)
 endif()
 
 # The pytest suite (tests/python, Debian python3-pytest) against this build: the module from
-# <build>/python, the CLI it is compared with from $<TARGET_FILE:raceway_cli>. Not in a
-# sanitizer build (RACEWAY_SANITIZE): an ASan-instrumented module loaded into the uninstrumented
-# interpreter needs libasan preloaded and reports the interpreter's own allocations; the
-# optimised pass of scripts/test.sh runs it.
-if(RACEWAY_PYTHON_MODULE AND RACEWAY_BUILD_TESTS AND NOT RACEWAY_SANITIZE)
+# <build>/python, the CLI it is compared with from $<TARGET_FILE:raceway_cli>. In a sanitizer
+# build (RACEWAY_SANITIZE) the instrumented module is loaded into the uninstrumented interpreter
+# with libasan and libubsan preloaded; leak detection is off for this test (the interpreter
+# does not free everything at exit: the GoogleTest suite checks the library's leaks) and the
+# RSS test is skipped (RACEWAY_SANITIZED: ASan's quarantine holds freed memory).
+if(RACEWAY_PYTHON_MODULE AND RACEWAY_BUILD_TESTS)
   execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy"
                   RESULT_VARIABLE RACEWAY_PYTEST_MISSING OUTPUT_QUIET ERROR_QUIET)
   if(RACEWAY_PYTEST_MISSING)
     message(STATUS "raceway: Python tests skipped (needs python3-pytest and python3-numpy)")
   else()
     enable_testing()
+    set(RACEWAY_PYTEST_ENVIRONMENT
+        "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+        "RACEWAY_CLI=$<TARGET_FILE:raceway_cli>"
+        "RACEWAY_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
+    if(RACEWAY_SANITIZE)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                      OUTPUT_VARIABLE RACEWAY_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
+                      OUTPUT_VARIABLE RACEWAY_LIBUBSAN OUTPUT_STRIP_TRAILING_WHITESPACE)
+      list(APPEND RACEWAY_PYTEST_ENVIRONMENT
+           "LD_PRELOAD=${RACEWAY_LIBASAN} ${RACEWAY_LIBUBSAN}"
+           "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"
+           "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
+           "RACEWAY_SANITIZED=1")
+    endif()
     add_test(NAME Python.pytest
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
-    set_tests_properties(Python.pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
-      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;RACEWAY_CLI=$<TARGET_FILE:raceway_cli>;RACEWAY_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
+    set_tests_properties(Python.pytest PROPERTIES TIMEOUT 300
+                         ENVIRONMENT "${RACEWAY_PYTEST_ENVIRONMENT}")
   endif()
 endif()

@@ -197,6 +197,8 @@ x = "1 N"
 """
 
 
+@pytest.mark.skipif(os.environ.get("RACEWAY_SANITIZED") == "1",
+                    reason="ASan's quarantine keeps freed memory: RSS says nothing there")
 def test_memory_is_bounded_over_1000_runs():
     case = raceway.Case(OSCILLATOR, "<oscillator>")
     for _ in range(100):
