@@ -43,6 +43,11 @@ set(RACEWAY_CATALOGUE_FILE ${CMAKE_CURRENT_SOURCE_DIR}/data/catalogue.toml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RACEWAY_CATALOGUE_FILE})
 file(READ ${RACEWAY_CATALOGUE_FILE} RACEWAY_CATALOGUE_TEXT)
 configure_file(src/config/catalogue_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/catalogue_text.cpp @ONLY)
+# Likewise the elastomer damper table (data/elastomers.toml, docs/dampers.md).
+set(RACEWAY_ELASTOMERS_FILE ${CMAKE_CURRENT_SOURCE_DIR}/data/elastomers.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RACEWAY_ELASTOMERS_FILE})
+file(READ ${RACEWAY_ELASTOMERS_FILE} RACEWAY_ELASTOMERS_TEXT)
+configure_file(src/config/elastomers_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/elastomers_text.cpp @ONLY)
 
 file(GLOB_RECURSE RACEWAY_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp
@@ -60,7 +65,8 @@ file(GLOB_RECURSE RACEWAY_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/run/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/analysis/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sweep/*.cpp)
-add_library(raceway STATIC ${RACEWAY_LIBRARY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/catalogue_text.cpp)
+add_library(raceway STATIC ${RACEWAY_LIBRARY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/catalogue_text.cpp
+            ${CMAKE_CURRENT_BINARY_DIR}/generated/elastomers_text.cpp)
 # Compiled on their own in a unity build: each defines file-local helpers (anonymous namespace)
 # that another source of its namespace defines too with the same signature (io: lower,
 # edit_distance; config: trim, lower, closest names; analysis: kTwoPi, find_channel). The

@@ -3,6 +3,9 @@
 // and the damped (state-space) modes with their damping ratios.
 #include <fmt/core.h>
 
+#include <string>
+#include <vector>
+
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "raceway/config/case_config.hpp"
@@ -35,6 +38,19 @@ void add_modes_command(CLI::App& app) {
     const auto eq = model::static_equilibrium(system, data);
     const model::ModalAnalysis modal = model::modal_analysis(system, data, eq.displacement);
     const int n = system.dof_count;
+    // A zero root is a direction with no stiffness at the equilibrium (e.g. Z = 3 balls at a
+    // light load leave a direction unloaded; a pure Maxwell support holds no static load): its
+    // "frequency" 0 is not a natural frequency, and the user must be told, not given f_n 0.
+    std::vector<std::string> warnings;
+    for (size_t k = 0; k < modal.modes.size(); ++k) {
+      if (modal.modes[k].eigenvalue != 0.0) continue;
+      warnings.push_back(fmt::format(
+          "{}: no stiffness along {} at the static equilibrium (a zero root, not a natural "
+          "frequency): nothing supports that direction there, e.g. no rolling element is "
+          "loaded along it or its support relaxes",
+          signal::natural_frequency_name(static_cast<int>(k) + 1),
+          model::dof_label(system, modal.modes[k].dominant_dof)));
+    }
 
     if (o.json) {
       nlohmann::json modes = nlohmann::json::array();
@@ -48,6 +64,7 @@ void add_modes_command(CLI::App& app) {
                          {"eigenvalue", m.eigenvalue},
                          {"dominant_dof", model::dof_label(system, m.dominant_dof)},
                          {"dominant_share", m.dominant_share},
+                         {"no_stiffness", m.eigenvalue == 0.0},
                          {"shape", shape}});
       }
       nlohmann::json damped = nlohmann::json::array();
@@ -78,7 +95,8 @@ void add_modes_command(CLI::App& app) {
                   {"modes", modes},
                   {"damped_modes", damped},
                   {"connector_states", system.first_order_count},
-                  {"real_roots", modal.real_roots}});
+                  {"real_roots", modal.real_roots},
+                  {"warnings", warnings}});
       return;
     }
     fmt::print("{}: {} DOFs, linearised at the static equilibrium ({} iterations)\n", o.case_file,
@@ -92,6 +110,7 @@ void add_modes_command(CLI::App& app) {
                  signal::natural_frequency_name(static_cast<int>(k) + 1), m.frequency,
                  model::dof_label(system, m.dominant_dof), 100.0 * m.dominant_share);
     }
+    for (const std::string& w : warnings) fmt::print("warning: {}\n", w);
     if (!modal.damped.empty()) {
       fmt::print("\ndamped (state-space, with damping and gyroscopic terms):\n");
       fmt::print("{:>14} {:>14} {:>10}  {:<24}\n", "f_d [Hz]", "|lambda|/2pi", "zeta",
@@ -106,7 +125,8 @@ void add_modes_command(CLI::App& app) {
       // the answer, and the real ones are their relaxations (a stuck Dahl bristle adds a root
       // 0: any held friction force below F_c is an equilibrium).
       fmt::print(
-          "\n{} connector state(s) (Maxwell strokes, friction bristles): the undamped table "
+          "\n{} connector state(s) (Maxwell strokes, elastomer nodes, friction bristles): the "
+          "undamped table "
           "treats them as relaxed; the damped roots above include them (friction as stuck)."
           "\nreal roots [1/s]:",
           system.first_order_count);

@@ -17,6 +17,7 @@ void add_run_command(CLI::App& app);        // cmd_run.cpp
 void add_analyze_command(CLI::App& app);    // cmd_analyze.cpp
 void add_diagnose_command(CLI::App& app);   // cmd_diagnose.cpp
 void add_modes_command(CLI::App& app);      // cmd_modes.cpp
+void add_damper_command(CLI::App& app);     // cmd_damper.cpp
 void add_report_command(CLI::App& app);     // cmd_report.cpp
 void add_sweep_command(CLI::App& app);      // cmd_sweep.cpp
 

@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   raceway::app::add_curve_command(app);
   raceway::app::add_run_command(app);
   raceway::app::add_modes_command(app);
+  raceway::app::add_damper_command(app);
   raceway::app::add_analyze_command(app);
   raceway::app::add_diagnose_command(app);
   raceway::app::add_report_command(app);

@@ -113,7 +113,7 @@ inline double table_lookup(const StiffnessTable& table, double c, double& slope)
 // −R cos ψ). Expanded in a aᵀ, b bᵀ, a bᵀ, b aᵀ the sums need 19 accumulators.
 // Specialised at compile time on what is needed (no per-element branches, fewer live
 // accumulators: the forces-only loop keeps everything in registers).
-template <bool kJacobian, bool kVariableK, bool kOneSided>
+template <bool kJacobian, bool kVariableK, bool kOneSided, bool kLinear = false>
 void evaluate_balls(const BearingModel& model, const Vector5& u, const double* extra,
                     int extra_stride, BearingData& data, unsigned outputs, const double* cos_psi,
                     const double* sin_psi) {
@@ -159,9 +159,10 @@ void evaluate_balls(const BearingModel& model, const Vector5& u, const double* e
     double k_slope = 0.0;  // dK/dc
     double k = k_free;
     if constexpr (variable_k) k = table_lookup(model.stiffness_table, ca, k_slope);
-    const double power = positive * root;  // δ^{3/2}
+    // Hertz δ^{3/2}, or δ for the linear law (ContactLaw::linear, K then the spring rate).
+    const double power = kLinear ? positive : positive * root;
     const double Q = k * power;
-    const double k_n = 1.5 * k * root;  // dQ/dδ
+    const double k_n = kLinear ? (positive > 0.0 ? k : 0.0) : 1.5 * k * root;  // dQ/dδ
 
     deflection[j] = delta;
     load[j] = Q;
@@ -169,7 +170,7 @@ void evaluate_balls(const BearingModel& model, const Vector5& u, const double* e
     sin_alpha_out[j] = sa;
     stiffness_out[j] = k_n;
     loaded += Q > 0.0;
-    energy += 0.4 * Q * positive;
+    energy += (kLinear ? 0.5 : 0.4) * Q * positive;  // ∫ Q dδ
 
     const double radial = Q * ca;
     const double axial = Q * sa;
@@ -417,6 +418,11 @@ BearingModel compile(const geometry::BearingGeometry& geometry, const ModelOptio
         }
         model.groove_centre_radial = A - 0.5 * geometry.diametral_clearance;
         alpha0 = std::acos(model.groove_centre_radial / A);
+      } else if (geometry.diametral_clearance < 0.0) {
+        // Radial interference: with the rings centred every ball is squeezed by −P_d/2 along
+        // the radius (free contact angle 0), a radial preload.
+        model.groove_centre_radial = A - 0.5 * geometry.diametral_clearance;
+        alpha0 = 0.0;
       } else {
         alpha0 = geometry.contact_angle;
         model.groove_centre_radial = A * std::cos(alpha0);
@@ -429,10 +435,23 @@ BearingModel compile(const geometry::BearingGeometry& geometry, const ModelOptio
         (geometry.inner_groove_curvature - 0.5) * geometry.element_diameter * std::cos(alpha0);
     model.length_scale = model.inner_groove_centre_radius;
     model.stiffness_constant = contact_layer_stiffness(geometry, alpha0, options.hertz_method);
-    if (options.stiffness_angle == StiffnessAngle::actual) {
+    if (options.contact_law == ContactLaw::linear) {
+      // Q = k δ, k the Hertz tangent stiffness at Q_ref (held at α₀, so no stiffness table).
+      if (!(options.reference_load > 0.0) || !std::isfinite(options.reference_load)) {
+        throw std::invalid_argument(
+            "bearing model: the linear contact law needs a reference "
+            "load > 0");
+      }
+      model.stiffness_constant = 1.5 * std::cbrt(model.stiffness_constant *
+                                                 model.stiffness_constant * options.reference_load);
+      model.load_exponent = 1.0;
+    } else if (options.stiffness_angle == StiffnessAngle::actual) {
       model.stiffness_table = build_stiffness_table(geometry, options.hertz_method);
     }
   } else {
+    if (options.contact_law != ContactLaw::hertz) {
+      throw std::invalid_argument("bearing model: the linear contact law is for ball bearings");
+    }
     model.law = ElementLaw::roller;
     model.load_exponent = contact::palmgren_exponent;
     if (options.roller_slices < 1 || options.roller_slices > 1000) {
@@ -522,6 +541,15 @@ void evaluate(const BearingModel& model, const Vector5& u, std::span<const doubl
     const auto run = [&](auto kernel) {
       kernel(model, u, extra, stride_element, data, outputs, cos_psi, sin_psi);
     };
+    if (model.options.contact_law == ContactLaw::linear) {  // K constant: no table
+      switch (variant & 5) {
+        case 0: run(evaluate_balls<false, false, false, true>); break;
+        case 1: run(evaluate_balls<false, false, true, true>); break;
+        case 4: run(evaluate_balls<true, false, false, true>); break;
+        default: run(evaluate_balls<true, false, true, true>); break;
+      }
+      return;
+    }
     switch (variant) {
       case 0: run(evaluate_balls<false, false, false>); break;
       case 1: run(evaluate_balls<false, false, true>); break;

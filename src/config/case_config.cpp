@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "elastomer_constants.hpp"
 #include "raceway/config/bearing_config.hpp"
 #include "raceway/config/defect_config.hpp"
 #include "raceway/config/motion_config.hpp"
@@ -353,6 +354,35 @@ void read_bearing_connector(TableReader& t, const BodyIndex& bodies, model::Syst
     if (*slices < 1 || *slices > 1000) t.fail("roller_slices", "out of range", "1 to 1000");
     options.roller_slices = static_cast<int>(*slices);
   }
+  // Contact law: Hertz, or linear with the Hertz tangent stiffness at a reference load.
+  const auto law = t.optional_choice("contact_law", {"hertz", "linear"}).value_or("hertz");
+  if (law == "linear") {
+    if (!geometry::is_ball_bearing(geometry.type)) {
+      t.fail("contact_law", "the linear contact law is for ball bearings",
+             "\"hertz\" for a cylindrical_roller bearing");
+    }
+    if (!t.has("reference_load")) {
+      t.fail("contact_law", "the linear contact law needs reference_load",
+             "reference_load = the element load Q_ref > 0 at which the linear stiffness equals "
+             "the Hertz tangent stiffness 3/2 K^(2/3) Q_ref^(1/3), e.g. \"20 N\"");
+    }
+    if (t.has("stiffness_angle") && angle == "actual") {
+      t.fail("stiffness_angle", "the linear contact law holds its stiffness at the free angle",
+             "\"free\" or leave it out with contact_law = \"linear\"");
+    }
+    options.contact_law = bearing::ContactLaw::linear;
+    options.reference_load = positive(t, "reference_load", Dimension::force);
+    options.stiffness_angle = bearing::StiffnessAngle::free;
+  } else if (t.has("reference_load")) {
+    t.fail("reference_load", "only used by contact_law = \"linear\"",
+           "leave it out, or contact_law = \"linear\"");
+  }
+  // Azimuth of element 0 at t = 0 (thesis Fig. 6.x set-ups: a ball under the load line or
+  // between two), per connector; `static` has the same key in [analysis].
+  options.first_element_azimuth = t.quantity_or("first_element_azimuth", Dimension::angle, 0.0);
+  if (!std::isfinite(options.first_element_azimuth)) {
+    t.fail("first_element_azimuth", "must be finite", "an angle, e.g. \"0 deg\" or \"15 deg\"");
+  }
   c.model = bearing::compile(geometry, options);
   c.cage_gamma = geometry::gamma(geometry, c.model.free_contact_angle);
 
@@ -478,11 +508,13 @@ void read_spring_connector(TableReader& t, const BodyIndex& bodies, model::Syste
   system.springs.push_back(std::move(s));
 }
 
-// A spring in series with a dashpot (DESIGN.md §6: a connector that owns first-order states).
+// A spring in series with a dashpot (DESIGN.md §6: a connector that owns first-order states):
+// the viscoelastic element with one branch, K1 = 0.
 void read_maxwell_connector(TableReader& t, const BodyIndex& bodies, model::System& system) {
-  model::MaxwellElement e;
-  e.name = checked_name(
-      t, t.optional_string("name").value_or(fmt::format("maxwell_{}", system.maxwells.size() + 1)));
+  const std::string name = checked_name(t, t.optional_string("name").value_or(fmt::format(
+                                               "maxwell_{}", system.viscoelastic.size() + 1)));
+  model::ViscoelasticElement e = model::maxwell_element(name, -1, -1, 0, 0.0, 0.0);
+  e.active = {};
   read_between(t, bodies, e.body_a, e.body_b, e.position_a, e.position_b);
   const std::vector<int> dofs = read_dofs(t, "dofs", true);
   if (dofs.empty()) {
@@ -492,11 +524,32 @@ void read_maxwell_connector(TableReader& t, const BodyIndex& bodies, model::Syst
   const double k = positive(t, "stiffness", Dimension::stiffness);
   const double c = positive(t, "damping", Dimension::damping);
   for (int dof : dofs) {
-    e.stiffness[dof] = k;
-    e.damping[dof] = c;
+    e.active[dof] = true;
+    e.branches[0].series_stiffness[dof] = k;
+    e.branches[0].damping[dof] = c;
   }
   t.finish();
-  system.maxwells.push_back(std::move(e));
+  system.viscoelastic.push_back(std::move(e));
+}
+
+// An elastomer damper or viscoelastic support (thesis ch. 5, 7; model::ViscoelasticElement):
+// a Kelvin–Voigt part (stiffness, damping), a static preload, and standard-solid branches
+// given as a `material` of data/elastomers.toml or k0/k1/c1 in the table itself (one branch)
+// and/or as [[connector.branch]] tables (elastomer_constants.hpp).
+void read_elastomer_connector(TableReader& t, const BodyIndex& bodies, model::System& system) {
+  model::ViscoelasticElement e;
+  e.kind = model::ViscoelasticKind::elastomer;
+  e.name = checked_name(t, t.optional_string("name").value_or(
+                               fmt::format("elastomer_{}", system.viscoelastic.size() + 1)));
+  read_between(t, bodies, e.body_a, e.body_b, e.position_a, e.position_b);
+  const std::vector<int> dofs = read_dofs(t, "dofs", true);
+  if (dofs.empty()) {
+    t.fail("dofs", "an elastomer along no DOF does nothing",
+           std::string("a non-empty list of ") + kDofChoices);
+  }
+  read_elastomer_constants(t, dofs, e);
+  t.finish();
+  system.viscoelastic.push_back(std::move(e));
 }
 
 void read_gap_connector(TableReader& t, const BodyIndex& bodies, model::System& system) {
@@ -710,19 +763,21 @@ Case read_case_text(const std::string& text, const std::string& origin,
 
   std::set<std::string> connector_names;  // one namespace: they name results channels
   for (TableReader& t : root.table_list("connector")) {
-    const std::string type =
-        t.choice("type", {"bearing", "spring_damper", "gap", "preload_spring", "maxwell"});
+    const std::string type = t.choice(
+        "type", {"bearing", "spring_damper", "gap", "preload_spring", "maxwell", "elastomer"});
     const std::size_t gaps_before = system.gaps.size();
     if (type == "bearing") read_bearing_connector(t, bodies, system);
     if (type == "maxwell") read_maxwell_connector(t, bodies, system);
+    if (type == "elastomer") read_elastomer_connector(t, bodies, system);
     if (type == "spring_damper") read_spring_connector(t, bodies, system, false);
     if (type == "preload_spring") read_spring_connector(t, bodies, system, true);
     if (type == "gap") read_gap_connector(t, bodies, system);
     // (a two-sided gap is two model gaps, NAME and NAME_negative: NAME is the user's)
-    const std::string& name = type == "bearing"   ? system.bearings.back().name
-                              : type == "maxwell" ? system.maxwells.back().name
-                              : type == "gap"     ? system.gaps[gaps_before].name
-                                                  : system.springs.back().name;
+    const std::string& name = type == "bearing" ? system.bearings.back().name
+                              : type == "maxwell" || type == "elastomer"
+                                  ? system.viscoelastic.back().name
+                              : type == "gap" ? system.gaps[gaps_before].name
+                                              : system.springs.back().name;
     if (!connector_names.insert(name).second) {
       t.fail("name", "a connector named \"" + name + "\" already exists (names must be unique)",
              "a unique connector name");
@@ -957,6 +1012,12 @@ toml::table bearing_table(const model::System& s, const model::BearingConnector&
       {"roller_slices", b.model.options.roller_slices},
       {"record_elements", b.record_elements},
       {"bearing", geometry_table(b.model.geometry)}};
+  if (b.model.options.contact_law == bearing::ContactLaw::linear) {
+    t.insert("contact_law", "linear");
+    t.insert("reference_load", b.model.options.reference_load);
+  }
+  if (b.model.options.first_element_azimuth != 0.0)
+    t.insert("first_element_azimuth", b.model.options.first_element_azimuth);
   switch (b.damping) {
     case model::ContactDamping::none: t.insert("damping", "none"); break;
     case model::ContactDamping::viscous:
@@ -1026,24 +1087,38 @@ toml::table spring_table(const model::System& s, const model::SpringDamper& sp) 
   return t;
 }
 
-// A Maxwell element has one stiffness and damping for all of its DOFs, as read.
-toml::table maxwell_table(const model::System& s, const model::MaxwellElement& e) {
+// A viscoelastic element has one set of constants for all of its DOFs, as read: a Maxwell
+// element its arm, an elastomer its Kelvin–Voigt part, preload and branches.
+toml::table viscoelastic_table(const model::System& s, const model::ViscoelasticElement& e) {
   auto body_name = [&](int i) { return s.bodies[static_cast<std::size_t>(i)].name; };
   toml::array dofs;
-  double k = 0.0, c = 0.0;
+  int first = -1;
   for (int dof = 0; dof < model::kDofCount; ++dof) {
-    if (e.state_index[dof] < 0) continue;
+    if (!e.active[dof]) continue;
     dofs.push_back(model::kDofNames[dof]);
-    k = e.stiffness[dof];
-    c = e.damping[dof];
+    if (first < 0) first = dof;
   }
-  return toml::table{{"type", "maxwell"},
-                     {"name", e.name},
-                     {"between", toml::array{body_name(e.body_a), body_name(e.body_b)}},
-                     {"positions", toml::array{e.position_a, e.position_b}},
-                     {"dofs", std::move(dofs)},
-                     {"stiffness", k},
-                     {"damping", c}};
+  const std::size_t d = static_cast<std::size_t>(std::max(first, 0));
+  toml::table t{{"type", e.kind == model::ViscoelasticKind::maxwell ? "maxwell" : "elastomer"},
+                {"name", e.name},
+                {"between", toml::array{body_name(e.body_a), body_name(e.body_b)}},
+                {"positions", toml::array{e.position_a, e.position_b}},
+                {"dofs", std::move(dofs)}};
+  if (e.kind == model::ViscoelasticKind::maxwell) {
+    t.insert("stiffness", e.branches[0].series_stiffness[d]);
+    t.insert("damping", e.branches[0].damping[d]);
+    return t;
+  }
+  t.insert("stiffness", e.stiffness[d]);
+  t.insert("damping", e.damping[d]);
+  t.insert("preload", e.preload_force[d]);
+  toml::array branches;
+  for (const model::StandardSolidBranch& br : e.branches) {
+    branches.push_back(toml::table{
+        {"k0", br.series_stiffness[d]}, {"k1", br.parallel_stiffness[d]}, {"c1", br.damping[d]}});
+  }
+  if (!branches.empty()) t.insert("branch", std::move(branches));
+  return t;
 }
 
 // One gap per side: a "both" gap was read as two ("name" and "name_negative"), written so.
@@ -1123,7 +1198,8 @@ std::string resolved_config(const Case& c) {
   for (const model::BearingConnector& b : s.bearings) connectors.push_back(bearing_table(s, b));
   for (const model::SpringDamper& sp : s.springs) connectors.push_back(spring_table(s, sp));
   for (const model::Gap& g : s.gaps) connectors.push_back(gap_table(s, g));
-  for (const model::MaxwellElement& e : s.maxwells) connectors.push_back(maxwell_table(s, e));
+  for (const model::ViscoelasticElement& e : s.viscoelastic)
+    connectors.push_back(viscoelastic_table(s, e));
   if (!connectors.empty()) root.insert("connector", std::move(connectors));
 
   // Gravity as one load per axis (several gravity loads on one axis were summed when read).

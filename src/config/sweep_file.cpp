@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -318,6 +319,8 @@ OutputType parse_output_type(const std::string& s) {
       {"kurtosis", OutputType::kurtosis},
       {"share_beyond_3_sigma", OutputType::share_beyond_3_sigma},
       {"amplitude", OutputType::amplitude},
+      {"dominant_frequency", OutputType::dominant_frequency},
+      {"dominant_amplitude", OutputType::dominant_amplitude},
       {"max_element_load", OutputType::max_element_load},
       {"max_pressure", OutputType::max_pressure}};
   for (const auto& [name, type] : table) {
@@ -365,6 +368,8 @@ const char* output_type_name(OutputType type) {
     case OutputType::kurtosis: return "kurtosis";
     case OutputType::share_beyond_3_sigma: return "share_beyond_3_sigma";
     case OutputType::amplitude: return "amplitude";
+    case OutputType::dominant_frequency: return "dominant_frequency";
+    case OutputType::dominant_amplitude: return "dominant_amplitude";
     case OutputType::max_element_load: return "max_element_load";
     case OutputType::max_pressure: return "max_pressure";
   }
@@ -493,6 +498,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
   std::vector<int> key_lines;            // [axis]: line of its key in the sweep file
   int lhs_group = -1;
   std::size_t lhs_count = 0;
+  int continued_axis = -1;
   std::set<std::string> keys;
   for (std::size_t a = 0; a < axis_readers.size(); ++a) {
     TableReader& r = axis_readers[a];
@@ -517,7 +523,8 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
     const std::string valid_kinds =
         "exactly one of values, linspace, logspace, random, latin_hypercube";
     if (given.empty()) {  // a misspelt "values" is the likely cause: say so first
-      r.finish({"values", "linspace", "logspace", "random", "latin_hypercube", "labels", "label"});
+      r.finish({"values", "linspace", "logspace", "random", "latin_hypercube", "labels", "label",
+                "continuation", "order"});
     }
     if (given.size() != 1) {
       r.fail(given.empty() ? "key" : given[1],
@@ -595,10 +602,55 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
       axis.label = *label;
       axis.labels = *labels;
     }
+    // Continuation (run-up / run-down): each case of this axis starts from the final state of
+    // the previous one. "down" reverses the values, "up_down" runs them up and back down (the
+    // top value twice: the run-down starts from the run-up's last state).
+    axis.continuation = r.boolean_or("continuation", false);
+    if (const auto order = r.optional_choice("order", {"up", "down", "up_down"})) {
+      if (!axis.continuation) {
+        r.fail("order", "order is the direction of a continuation",
+               "continuation = true with order, or leave order out");
+      }
+      axis.order = *order;
+    }
+    if (axis.continuation) {
+      if (continued_axis >= 0) {
+        r.fail("continuation", "only one axis can be continued",
+               "continuation = true on one [[sweep.axis]]");
+      }
+      if (kind == "latin_hypercube") {
+        r.fail("continuation", "a latin_hypercube axis has no order to continue along",
+               "values, linspace or logspace for the continued axis");
+      }
+      continued_axis = static_cast<int>(a);
+      const std::size_t n = values.size();
+      std::vector<std::string> labels_in = axis.labels;
+      toml::array expanded;
+      std::vector<std::string> labels_out;
+      const auto push = [&](std::size_t k, const char* direction) {
+        expanded.push_back(*values.get(k));
+        if (!labels_in.empty()) labels_out.push_back(labels_in[k]);
+        axis.direction.emplace_back(direction);
+      };
+      if (axis.order != "down") {
+        for (std::size_t k = 0; k < n; ++k) push(k, "up");
+      }
+      if (axis.order != "up") {
+        for (std::size_t k = n; k-- > 0;) push(k, "down");
+      }
+      values = std::move(expanded);
+      if (!labels_in.empty()) axis.labels = std::move(labels_out);
+    }
     r.finish();
     for (const toml::node& v : values) axis.values.push_back(node_toml(v));
     plan.axes.push_back(std::move(axis));
     axis_values.push_back(std::move(values));
+  }
+  if (continued_axis >= 0 && plan.combination == "zip" && plan.axes.size() > 1) {
+    axis_readers[static_cast<std::size_t>(continued_axis)].fail(
+        "continuation", "a continued axis needs combination = \"grid\"",
+        "combination = \"grid\": the other axes' combinations are the chains that run in "
+        "parallel");
   }
 
   // Combination: the axes of one group vary together; groups form a grid (last fastest) or a zip.
@@ -671,6 +723,31 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
     }
   }
 
+  // Continuation chains: the cases that share every other axis value, in the continued axis'
+  // order (a grid makes them equally long); chains run in parallel, a chain's cases in order.
+  if (continued_axis >= 0) {
+    const auto ca = static_cast<std::size_t>(continued_axis);
+    plan.continued_axis = continued_axis;
+    std::map<std::vector<std::size_t>, std::size_t> chain_of;
+    for (std::size_t i = 0; i < plan.case_count; ++i) {
+      std::vector<std::size_t> others = plan.value_index[i];
+      others[ca] = 0;
+      const auto [at, added] = chain_of.emplace(others, plan.chains.size());
+      if (added) plan.chains.emplace_back();
+      plan.chains[at->second].push_back(i);
+    }
+    for (auto& chain : plan.chains) {
+      std::sort(chain.begin(), chain.end(), [&](std::size_t x, std::size_t y) {
+        return plan.value_index[x][ca] < plan.value_index[y][ca];
+      });
+    }
+    LabelColumn direction;
+    direction.name = "continuation";
+    for (std::size_t i = 0; i < plan.case_count; ++i)
+      direction.values.push_back(plan.axes[ca].direction[plan.value_index[i][ca]]);
+    plan.labels.push_back(std::move(direction));
+  }
+
   // Every case must be a valid case, and all must record alike: checked before any run.
   std::vector<RecordedSignal> channels;
   std::vector<std::string> bearings;
@@ -731,7 +808,8 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
     OutputSpec out;
     const std::string type =
         r.choice("type", {"rms", "peak_to_peak", "max", "min", "skewness", "kurtosis",
-                          "share_beyond_3_sigma", "amplitude", "max_element_load", "max_pressure"});
+                          "share_beyond_3_sigma", "amplitude", "dominant_frequency",
+                          "dominant_amplitude", "max_element_load", "max_pressure"});
     out.type = parse_output_type(type);
     const bool uses_signal =
         out.type != OutputType::max_element_load && out.type != OutputType::max_pressure;
@@ -771,6 +849,34 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
           r.optional_choice("spectrum", {"amplitude", "envelope"}).value_or("amplitude") ==
           "envelope";
       needs_bearing = out.family != Family::none;
+    }
+    const bool dominant =
+        out.type == OutputType::dominant_frequency || out.type == OutputType::dominant_amplitude;
+    if (dominant) {
+      // The strongest line of the flat-top amplitude spectrum in `band` (default: all of it
+      // but the DC bin).
+      const double nyquist = 0.5 * plan.record_sample_rate;
+      out.band_low = 0.0;
+      out.band_high = nyquist;
+      if (const auto band = r.optional_string_list("band")) {
+        const std::string valid = fmt::format(
+            "band = [\"LOW\", \"HIGH\"], two frequencies with 0 <= LOW < HIGH <= "
+            "the Nyquist frequency {} Hz",
+            nyquist);
+        if (band->size() != 2) r.fail("band", "expected two frequencies", valid);
+        try {
+          out.band_low = units::parse_quantity((*band)[0], units::Dimension::frequency);
+          out.band_high = units::parse_quantity((*band)[1], units::Dimension::frequency);
+        } catch (const std::invalid_argument&) {
+          r.fail("band", "not two frequencies", valid);
+        }
+        if (!(out.band_low >= 0.0 && out.band_low < out.band_high && out.band_high <= nyquist))
+          r.fail("band", "not a band inside the spectrum", valid);
+      }
+      if (out.type == OutputType::dominant_frequency) out.unit = "Hz";
+    } else if (r.has("band")) {
+      r.fail("band", "not used by this output",
+             "band only with type = dominant_frequency or dominant_amplitude");
     }
     if (needs_bearing) {
       const auto bearing = r.optional_string("bearing");
@@ -816,6 +922,13 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
             "{} amplitude of {} at {}{}", out.envelope ? "envelope spectrum" : "flat-top spectrum",
             out.signal, out.frequency_text,
             out.family != Family::none ? " of bearing " + out.bearing : std::string());
+        break;
+      case OutputType::dominant_frequency:
+      case OutputType::dominant_amplitude:
+        out.description =
+            fmt::format("{} of the strongest line of the flat-top spectrum of {} in {} to {} Hz",
+                        out.type == OutputType::dominant_frequency ? "frequency" : "amplitude",
+                        out.signal, out.band_low, out.band_high);
         break;
       case OutputType::max_element_load:
         out.unit = "N";

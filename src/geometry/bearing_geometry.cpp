@@ -117,9 +117,33 @@ std::vector<Violation> check(const BearingGeometry& b) {
   if (!(b.contact_angle >= 0.0 && b.contact_angle < units::pi / 2.0)) {
     add("contact_angle", deg(b.contact_angle), "out of range", "an angle in [0 deg, 90 deg)");
   }
-  if (!(b.diametral_clearance >= 0.0)) {
-    add("diametral_clearance", mm(b.diametral_clearance), "clearance cannot be negative",
-        "a length >= 0 (model interference fits as preload)");
+  // A negative P_d of a deep-groove ball bearing is a radial interference (radial preload, as
+  // in thesis ch. 6): each ball is squeezed by −P_d/2 with the rings centred. An angular-contact
+  // bearing is preloaded axially instead, and a roller bearing's clearance stays ≥ 0.
+  const bool deep_groove = b.type == BearingType::deep_groove_ball;
+  if (!std::isfinite(b.diametral_clearance)) {
+    add("diametral_clearance", mm(b.diametral_clearance), "must be finite", "a length");
+  } else if (b.diametral_clearance < 0.0 && !deep_groove) {
+    add("diametral_clearance", mm(b.diametral_clearance),
+        b.type == BearingType::angular_contact_ball
+            ? "an angular-contact bearing cannot have a negative clearance (it is preloaded "
+              "axially)"
+            : "clearance cannot be negative",
+        b.type == BearingType::angular_contact_ball
+            ? "a length >= 0; preload it with the connector's preload or axial_offset"
+            : "a length >= 0");
+  } else if (b.diametral_clearance < 0.0 && b.contact_angle != 0.0) {
+    add("diametral_clearance", mm(b.diametral_clearance),
+        "a radial interference (negative clearance) gives a free contact angle of 0, but "
+        "contact_angle is not 0",
+        "contact_angle = 0 with a negative diametral_clearance, or a clearance >= 0");
+  } else if (ball && b.diametral_clearance < 0.0 && D > 0.0 && b.inner_groove_curvature > 0.5 &&
+             b.outer_groove_curvature > 0.5 &&
+             -b.diametral_clearance >= 2.0 * groove_centre_distance(b)) {
+    add("diametral_clearance", mm(b.diametral_clearance),
+        "an interference this large would crush the balls (-P_d >= 2A)",
+        "-P_d < 2(f_i + f_o - 1)D = " + mm(2.0 * groove_centre_distance(b)) +
+            " (a radial preload of a few µm is usual)");
   } else if (ball && b.inner_groove_curvature > 0.5 && b.outer_groove_curvature > 0.5 && D > 0.0 &&
              b.diametral_clearance >= 2.0 * groove_centre_distance(b)) {
     add("diametral_clearance", mm(b.diametral_clearance),

@@ -54,9 +54,14 @@ SpeedProfile SpeedProfile::table(std::vector<double> time, std::vector<double> s
   return SpeedProfile(std::move(time), std::move(speed), "table");
 }
 
+void SpeedProfile::shift_angle(double angle) {
+  for (double& a : angle_) a += angle;
+  angle_offset_ += angle;
+}
+
 SpeedState SpeedProfile::at(double t) const {
   // Before the first knot: constant ω_0, θ = ω_0 t.
-  if (t < time_.front()) return {speed_.front() * t, speed_.front(), 0.0};
+  if (t < time_.front()) return {angle_offset_ + speed_.front() * t, speed_.front(), 0.0};
   // Last knot with t_k <= t (k >= 0 because t >= t_0).
   const size_t k =
       static_cast<size_t>(std::upper_bound(time_.begin(), time_.end(), t) - time_.begin()) - 1;

@@ -174,9 +174,9 @@ void finalise(System& system) {
   // Connector-owned first-order states follow in z, one block per stateful connector.
   system.first_order_count = 0;
   system.first_order_axis.clear();
-  for (size_t i = 0; i < system.maxwells.size(); ++i) {
-    MaxwellElement& e = system.maxwells[i];
-    StateBlock block{StateOwner::maxwell,
+  for (size_t i = 0; i < system.viscoelastic.size(); ++i) {
+    ViscoelasticElement& e = system.viscoelastic[i];
+    StateBlock block{StateOwner::viscoelastic,
                      static_cast<int>(i),
                      e.name,
                      StateOrder::first,
@@ -184,19 +184,39 @@ void finalise(System& system) {
                      0,
                      {},
                      {}};
+    const bool maxwell = e.kind == ViscoelasticKind::maxwell;
+    const auto fail = [&](const std::string& what, int k) {
+      throw std::invalid_argument(std::string(maxwell ? "Maxwell element '" : "elastomer '") +
+                                  e.name + "' " + what + " in " + kDofNames[k]);
+    };
+    // A DOF is active when asked for, or when anything acts along it (tests build elements
+    // directly from their constants).
     for (int k = 0; k < kDofCount; ++k) {
-      e.state_index[k] = -1;
-      if (e.stiffness[k] == 0.0 && e.damping[k] == 0.0) continue;
-      if (!(e.stiffness[k] > 0.0 && e.damping[k] > 0.0)) {
-        throw std::invalid_argument("Maxwell element '" + e.name +
-                                    "' needs both a stiffness and a "
-                                    "damping > 0 in " +
-                                    kDofNames[k]);
+      bool any = e.stiffness[k] != 0.0 || e.damping[k] != 0.0 || e.preload_force[k] != 0.0;
+      for (const StandardSolidBranch& br : e.branches)
+        any = any || br.series_stiffness[k] != 0.0 || br.damping[k] != 0.0;
+      e.active[k] = e.active[k] || any;
+      if (e.stiffness[k] < 0.0 || e.damping[k] < 0.0) fail("has a negative Kelvin–Voigt part", k);
+    }
+    for (size_t j = 0; j < e.branches.size(); ++j) {
+      StandardSolidBranch& br = e.branches[j];
+      for (int k = 0; k < kDofCount; ++k) {
+        br.state_index[k] = -1;
+        if (!e.active[k]) continue;
+        if (maxwell && !(br.series_stiffness[k] > 0.0 && br.damping[k] > 0.0))
+          fail("needs both a stiffness and a damping > 0", k);
+        if (!(br.series_stiffness[k] > 0.0)) fail("needs a branch stiffness K0 > 0", k);
+        if (!(br.damping[k] > 0.0)) fail("needs a branch damping c1 > 0", k);
+        if (!(br.parallel_stiffness[k] >= 0.0)) fail("needs a branch stiffness K1 >= 0", k);
+        br.state_index[k] = system.first_order_count++;
+        system.first_order_axis.push_back(k);
+        // A Maxwell arm's state is its dashpot stroke; a branch's the node between K0 and K1 ∥ c1.
+        const std::string prefix = maxwell                  ? "stroke"
+                                   : e.branches.size() == 1 ? "node"
+                                                            : "node" + std::to_string(j + 1);
+        block.names.push_back(prefix + "." + kDofNames[k]);
+        block.axis.push_back(k);
       }
-      e.state_index[k] = system.first_order_count++;
-      system.first_order_axis.push_back(k);
-      block.names.push_back(std::string("stroke.") + kDofNames[k]);
-      block.axis.push_back(k);
     }
     block.size = static_cast<int>(block.names.size());
     if (block.size > 0) system.blocks.push_back(std::move(block));
@@ -266,7 +286,7 @@ SystemData make_data(const System& system) {
   data.gap_force.assign(system.gaps.size(), 0.0);
   data.spring_force.assign(system.springs.size(), {});
   data.spring_friction.assign(system.springs.size(), {});
-  data.maxwell_force.assign(system.maxwells.size(), {});
+  data.viscoelastic_force.assign(system.viscoelastic.size(), {});
   data.first_order_rate.assign(static_cast<size_t>(system.first_order_count), 0.0);
   return data;
 }
@@ -305,15 +325,21 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
 std::vector<double> relaxed_first_order_states(const System& system, const double* q) {
   // Friction bristles are relaxed at w = 0 (no friction force): a contact at rest can hold any
   // force below F_c, and statics takes the one that needs none, the spring's own equilibrium.
-  // z is zero-initialised, so only the Maxwell strokes are filled below.
+  // z is zero-initialised, so only the viscoelastic branches are filled below: relaxed, the
+  // dashpot carries nothing, K0 (Δ − u) = K1 u, u = K0 Δ/(K0 + K1) (a Maxwell stroke: u = Δ).
   std::vector<double> z(static_cast<size_t>(system.first_order_count), 0.0);
   const std::vector<double> zero(static_cast<size_t>(system.dof_count), 0.0);
-  for (const MaxwellElement& e : system.maxwells) {
+  for (const ViscoelasticElement& e : system.viscoelastic) {
     Vec5 delta{}, delta_v{};
     relative_motion(system, e.body_a, e.position_a, e.body_b, e.position_b, 0.0, q, zero.data(),
                     delta, delta_v, false);
-    for (int k = 0; k < kDofCount; ++k) {
-      if (e.state_index[k] >= 0) z[static_cast<size_t>(e.state_index[k])] = delta[k];
+    for (const StandardSolidBranch& br : e.branches) {
+      for (int k = 0; k < kDofCount; ++k) {
+        if (br.state_index[k] < 0) continue;
+        const double k0 = br.series_stiffness[k];
+        // K0/(K0 + K1) first: exactly 1 for a Maxwell arm (K1 = 0), so its stroke is Δ exactly.
+        z[static_cast<size_t>(br.state_index[k])] = k0 / (k0 + br.parallel_stiffness[k]) * delta[k];
+      }
     }
   }
   return z;
@@ -442,27 +468,36 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
     add_point_force(system.bodies[g.body_b], g.position_b, on_b, data.force);
   }
 
-  // Maxwell elements: the stage reads its block of z and writes its block of ż. Relaxed (z
-  // absent, statics): w = Δ, no force, ż = 0.
-  for (size_t i = 0; i < system.maxwells.size(); ++i) {
-    const MaxwellElement& e = system.maxwells[i];
-    Vec5& on_b = data.maxwell_force[i];
-    on_b = {};
-    if (z == nullptr) {
-      for (int k = 0; k < kDofCount; ++k) {
-        if (e.state_index[k] >= 0)
-          data.first_order_rate[static_cast<size_t>(e.state_index[k])] = 0.0;
-      }
-      continue;
-    }
+  // Viscoelastic elements (maxwell, elastomer): the stage reads its block of z and writes its
+  // block of ż. Relaxed (z absent, statics): u = K0 Δ/(K0 + K1), ż = 0.
+  for (size_t i = 0; i < system.viscoelastic.size(); ++i) {
+    const ViscoelasticElement& e = system.viscoelastic[i];
+    Vec5& on_b = data.viscoelastic_force[i];
     Vec5 delta{}, delta_v{};
     relative_motion(system, e.body_a, e.position_a, e.body_b, e.position_b, motion_time, q, v,
                     delta, delta_v, include_time_loads);
     for (int k = 0; k < kDofCount; ++k) {
-      const int index = e.state_index[k];
-      if (index < 0) continue;
-      on_b[k] = e.stiffness[k] * (delta[k] - z[index]);
-      data.first_order_rate[static_cast<size_t>(index)] = on_b[k] / e.damping[k];
+      on_b[k] = 0.0;
+      if (!e.active[k]) continue;
+      on_b[k] = e.stiffness[k] * delta[k] + e.preload_force[k];
+      if (include_time_loads) on_b[k] += e.damping[k] * delta_v[k];
+    }
+    for (const StandardSolidBranch& br : e.branches) {
+      for (int k = 0; k < kDofCount; ++k) {
+        const int index = br.state_index[k];
+        if (index < 0) continue;
+        const double k0 = br.series_stiffness[k], k1 = br.parallel_stiffness[k];
+        double rate = 0.0;
+        if (z == nullptr) {
+          on_b[k] += k0 * k1 / (k0 + k1) * delta[k];
+        } else {
+          const double u = z[index];
+          const double f = k0 * (delta[k] - u);
+          on_b[k] += f;
+          rate = (f - k1 * u) / br.damping[k];  // c1 u̇ = K0 (Δ − u) − K1 u
+        }
+        data.first_order_rate[static_cast<size_t>(index)] = rate;
+      }
     }
     const Vec5 on_a = {-on_b[0], -on_b[1], -on_b[2], -on_b[3], -on_b[4]};
     add_point_force(system.bodies[e.body_a], e.position_a, on_a, data.force);
@@ -536,7 +571,7 @@ bool start_with_base(const System& system, double t0, std::vector<double>& y) {
     if (grounded(c.body_a, c.body_b)) return false;
   for (const auto& c : system.gaps)
     if (grounded(c.body_a, c.body_b)) return false;
-  for (const auto& c : system.maxwells)
+  for (const auto& c : system.viscoelastic)
     if (grounded(c.body_a, c.body_b)) return false;
   const int n = system.dof_count;
   const int axis = system.excitation_axis;
@@ -612,15 +647,24 @@ double mechanical_energy(const System& system, SystemData& data, double t, const
       energy += 0.5 * sp.friction_stiffness * w * w;
     }
   }
-  // Maxwell springs store ½ k (Δ − w)² (the dashpot only dissipates).
-  for (const MaxwellElement& e : system.maxwells) {
+  // Viscoelastic elements store ½ k_e Δ² + p Δ and, per branch, ½ K0 (Δ − u)² + ½ K1 u² (the
+  // dashpots only dissipate).
+  for (const ViscoelasticElement& e : system.viscoelastic) {
     Vec5 delta{}, delta_v{};
     relative_motion(system, e.body_a, e.position_a, e.body_b, e.position_b, 0.0, q, v, delta,
                     delta_v, false);
     for (int k = 0; k < kDofCount; ++k) {
-      if (e.state_index[k] < 0) continue;
-      const double stretch = delta[k] - y[2 * n + e.state_index[k]];
-      energy += 0.5 * e.stiffness[k] * stretch * stretch;
+      if (e.active[k])
+        energy += 0.5 * e.stiffness[k] * delta[k] * delta[k] + e.preload_force[k] * delta[k];
+    }
+    for (const StandardSolidBranch& br : e.branches) {
+      for (int k = 0; k < kDofCount; ++k) {
+        if (br.state_index[k] < 0) continue;
+        const double u = y[2 * n + br.state_index[k]];
+        const double stretch = delta[k] - u;
+        energy += 0.5 * br.series_stiffness[k] * stretch * stretch +
+                  0.5 * br.parallel_stiffness[k] * u * u;
+      }
     }
   }
   for (const Body& body : system.bodies) {
@@ -638,6 +682,42 @@ double mechanical_energy(const System& system, SystemData& data, double t, const
     for (int k = 0; k < kDofCount; ++k) energy -= load.value[k] * p[k];
   }
   return energy;
+}
+
+ViscoelasticElement maxwell_element(std::string name, int body_a, int body_b, int dof, double k,
+                                    double c) {
+  ViscoelasticElement e;
+  e.name = std::move(name);
+  e.kind = ViscoelasticKind::maxwell;
+  e.body_a = body_a;
+  e.body_b = body_b;
+  e.active[dof] = true;
+  StandardSolidBranch arm;
+  arm.series_stiffness[dof] = k;
+  arm.damping[dof] = c;
+  e.branches.push_back(arm);
+  return e;
+}
+
+std::complex<double> complex_stiffness(const ViscoelasticElement& e, int dof, double omega) {
+  using C = std::complex<double>;
+  C stiffness(e.stiffness[dof], omega * e.damping[dof]);
+  for (const StandardSolidBranch& br : e.branches) {
+    const double k0 = br.series_stiffness[dof];
+    if (k0 == 0.0) continue;
+    const C arm(br.parallel_stiffness[dof], omega * br.damping[dof]);
+    stiffness += k0 * arm / (k0 + arm);
+  }
+  return stiffness;
+}
+
+double relaxed_stiffness(const ViscoelasticElement& e, int dof) {
+  double k = e.stiffness[dof];
+  for (const StandardSolidBranch& br : e.branches) {
+    const double k0 = br.series_stiffness[dof], k1 = br.parallel_stiffness[dof];
+    if (k0 > 0.0) k += k0 * k1 / (k0 + k1);
+  }
+  return k;
 }
 
 }  // namespace raceway::model

@@ -180,11 +180,14 @@ Recorder make_recorder(const model::System& system) {
             "friction force of the spring on its second body", ChannelSource::forces);
     }
   }
-  for (const model::MaxwellElement& e : system.maxwells) {
+  for (const model::ViscoelasticElement& e : system.viscoelastic) {
     for (int k = 0; k < model::kDofCount; ++k) {
-      if (e.state_index[k] < 0) continue;
+      if (!e.active[k]) continue;
       r.add(e.name + ".force." + kDofNames[k], k < 3 ? "N" : "N*m",
-            "force of the Maxwell element on its second body", ChannelSource::forces);
+            e.kind == model::ViscoelasticKind::maxwell
+                ? "force of the Maxwell element on its second body"
+                : "force of the elastomer on its second body",
+            ChannelSource::forces);
     }
   }
   // Connector-owned first-order states, by their blocks: "<connector>.<state>".
@@ -280,9 +283,9 @@ void fill_row(const model::System& system, model::SystemData& data, Recorder& r,
       if (sp.friction_force[k] != 0.0) r.row[c++] = data.spring_friction[i][k];
     }
   }
-  for (size_t i = 0; i < system.maxwells.size(); ++i) {
+  for (size_t i = 0; i < system.viscoelastic.size(); ++i) {
     for (int k = 0; k < model::kDofCount; ++k) {
-      if (system.maxwells[i].state_index[k] >= 0) r.row[c++] = data.maxwell_force[i][k];
+      if (system.viscoelastic[i].active[k]) r.row[c++] = data.viscoelastic_force[i][k];
     }
   }
   const size_t first_order = static_cast<size_t>(2 * n);
@@ -297,9 +300,9 @@ void fill_row(const model::System& system, model::SystemData& data, Recorder& r,
 std::vector<Attribute> natural_frequency_attributes(const model::System& system,
                                                     model::SystemData& data,
                                                     std::vector<double> equilibrium) {
-  // Connector states (Maxwell elements) make the support frequency-dependent: the undamped
-  // modes would see them relaxed, so such a system is labelled with the damped frequencies of
-  // the augmented first-order system instead.
+  // Connector states (Maxwell elements, elastomers) make the support frequency-dependent: the
+  // undamped modes would see them relaxed, so such a system is labelled with the damped frequencies
+  // of the augmented first-order system instead.
   const bool augmented = system.first_order_count > 0;
   std::string status = augmented ? "damped modes of the augmented first-order system at the "
                                    "static equilibrium (connector states)"
@@ -391,9 +394,19 @@ CaseRun::CaseRun(const config::Case& c, const std::vector<std::string>* only_cha
   model::start_with_base(c.system, 0.0, initial_);
 }
 
+void CaseRun::start_from(std::vector<double> state) {
+  if (state.size() != initial_.size()) {
+    throw ComputeError(fmt::format("cannot continue from a state of {} values: this case has {}",
+                                   state.size(), initial_.size()));
+  }
+  initial_ = std::move(state);
+}
+
 solver::Outcome CaseRun::integrate(const RowSink& sink) {
   const config::Case& c = *case_;
+  final_state_ = initial_;
   auto observe = [&](double t, const std::vector<double>& state) {
+    std::copy(state.begin(), state.end(), final_state_.begin());  // no allocation
     fill_row(c.system, data_, recorder_, t, state);
     return sink(t, recorder_.recorded_row());
   };

@@ -34,15 +34,19 @@ double preload_force_at(const BearingModel& m, double alpha, double* derivative)
   double k_slope = 0.0;
   const double K = bearing::ball_stiffness_constant(m, ca, &k_slope);
   const double w = std::max(cos_free / ca - 1.0, 0.0);
-  const double root_w = std::sqrt(w);
-  const double w15 = w * root_w;
-  const double scale = m.element_count * A * std::sqrt(A);
+  // Q = K (A w)ⁿ with n = 3/2 (Hertz) or 1 (the linear contact law).
+  // (The Hertz case keeps its sqrt form: the same bits as before the linear law existed.)
+  const double n = m.load_exponent;
+  const bool hertz = n == 1.5;
+  const double wn = hertz ? w * std::sqrt(w) : std::pow(w, n);
+  const double scale = m.element_count * (hertz ? A * std::sqrt(A) : std::pow(A, n));
   if (derivative != nullptr) {
     const double dK = -sa * k_slope;  // dK/dα
     const double dw = cos_free * sa / (ca * ca);
-    *derivative = scale * (dK * sa * w15 + K * ca * w15 + K * sa * 1.5 * root_w * dw);
+    const double dwn = hertz ? 1.5 * std::sqrt(w) : n * std::pow(w, n - 1.0);  // d(wⁿ)/dw
+    *derivative = scale * (dK * sa * wn + K * ca * wn + K * sa * dwn * dw);
   }
-  return scale * K * sa * w15;
+  return scale * K * sa * wn;
 }
 
 double step_cap(const BearingModel& m) {
@@ -211,13 +215,16 @@ AxialPreload axial_preload(const BearingModel& m, double axial_load) {
   if (alpha0 >= kPi / 2.0 - 1e-12) {
     // Thrust ball bearing: δ = δ_a, α = 90° for any load: F = Z K δ^{3/2}.
     const double K = bearing::ball_stiffness_constant(m, 0.0);
-    const double delta = std::cbrt(std::pow(axial_load / (Z * K), 2.0));
+    const double n = m.load_exponent;
+    const double delta = n == 1.5 ? std::cbrt(std::pow(axial_load / (Z * K), 2.0))
+                                  : std::pow(axial_load / (Z * K), 1.0 / n);
     result.contact_angle = kPi / 2.0;
     result.element_deflection = delta;
     result.element_load = axial_load / Z;
     result.axial_shift = delta;
     result.axial_displacement = onset + delta;
-    result.axial_stiffness = 1.5 * Z * K * std::sqrt(delta);
+    result.axial_stiffness =
+        n == 1.5 ? 1.5 * Z * K * std::sqrt(delta) : n * Z * K * std::pow(delta, n - 1.0);
     return result;
   }
   double alpha = alpha0;
@@ -251,8 +258,9 @@ AxialPreload axial_preload(const BearingModel& m, double axial_load) {
   preload_force_at(m, alpha, &dF);
   result.contact_angle = alpha;
   result.element_deflection = A * (std::cos(alpha0) / ca - 1.0);
-  result.element_load = bearing::ball_stiffness_constant(m, ca) * result.element_deflection *
-                        std::sqrt(result.element_deflection);
+  const double d = result.element_deflection;
+  result.element_load = bearing::ball_stiffness_constant(m, ca) *
+                        (m.load_exponent == 1.5 ? d * std::sqrt(d) : std::pow(d, m.load_exponent));
   result.axial_shift = A * std::sin(alpha - alpha0) / ca;
   result.axial_displacement = onset + result.axial_shift;
   result.axial_stiffness = dF / (A * std::cos(alpha0) / (ca * ca));

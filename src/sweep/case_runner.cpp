@@ -90,6 +90,25 @@ double amplitude_at(const signal::Spectrum& s, double frequency) {
   return best;
 }
 
+// The strongest line of a spectrum in [low, high] (the DC bin left out): its frequency [Hz]
+// and amplitude. The flat-top window reads the amplitude within 0.02 %; the frequency is that
+// of the largest bin, within the line's flat top (a few bins, Δf = 1/T each).
+std::pair<double, double> dominant_line(const signal::Spectrum& s, double low, double high) {
+  double best = -1.0, at = 0.0;
+  for (std::size_t k = 1; k < s.frequency.size(); ++k) {
+    if (s.frequency[k] < low || s.frequency[k] > high) continue;
+    if (s.value[k] > best) {
+      best = s.value[k];
+      at = s.frequency[k];
+    }
+  }
+  if (best < 0.0) {
+    throw ComputeError(
+        fmt::format("no spectrum bin in {} to {} Hz (resolution {} Hz)", low, high, s.resolution));
+  }
+  return {at, best};
+}
+
 std::string escape(const std::string& s) {
   std::string out = "m";
   for (char c : s) {
@@ -160,14 +179,29 @@ struct Reader {
 
 }  // namespace
 
-CaseResult run_case(const config::SweepPlan& plan, std::size_t index) {
+CaseResult run_case(const config::SweepPlan& plan, std::size_t index, const CaseResult* previous) {
   const auto start = std::chrono::steady_clock::now();
   CaseResult result;
   result.index = index;
   result.outputs.assign(plan.outputs.size(), kNaN);
   result.signals.assign(plan.record.size(), std::vector<double>(plan.record_samples, kNaN));
   try {
-    const config::Case c = config::read_case_text(plan.case_text(index), plan.base_path);
+    config::Case c = config::read_case_text(plan.case_text(index), plan.base_path);
+    // Continuation: start where the previous case of the chain ended, its state and its shafts'
+    // angles (so that an unbalance keeps its phase against the orbit); after a failed case the
+    // chain starts afresh from the equilibrium.
+    const bool continued = plan.continued_axis >= 0;
+    const bool from_previous = continued && previous != nullptr && previous->ok;
+    if (from_previous) {
+      if (previous->final_angles.size() != c.system.speed_profiles.size()) {
+        throw ComputeError(fmt::format(
+            "cannot continue from {}: it has {} speed profiles, this "
+            "case {}",
+            previous->index, previous->final_angles.size(), c.system.speed_profiles.size()));
+      }
+      for (std::size_t k = 0; k < c.system.speed_profiles.size(); ++k)
+        c.system.speed_profiles[k].shift_angle(previous->final_angles[k]);
+    }
     // A case records what the sweep's outputs and [sweep.record] use, nothing else (the base
     // case's own [output] selection is for `raceway run`); bearing monitors no output reads
     // are then not computed.
@@ -186,6 +220,7 @@ CaseResult run_case(const config::SweepPlan& plan, std::size_t index) {
     }
     for (const config::RecordedSignal& s : plan.record) needed.push_back(s.name);
     run::CaseRun run(c, &needed);
+    if (from_previous) run.start_from(previous->final_state);
     const std::vector<io::Channel>& channels = run.channels();
 
     // Only the columns the outputs and recorded signals use are kept.
@@ -244,6 +279,11 @@ CaseResult run_case(const config::SweepPlan& plan, std::size_t index) {
     if (!outcome.complete) {
       throw ComputeError(outcome.message);  // says when and why ("stopped at t = …: runaway …")
     }
+    if (continued) {
+      result.final_state = run.final_state();
+      for (const model::SpeedProfile& p : c.system.speed_profiles)
+        result.final_angles.push_back(p.at(c.simulation.duration).angle);
+    }
 
     std::vector<double> outputs(plan.outputs.size(), kNaN);
     for (std::size_t k = 0; k < plan.outputs.size(); ++k) {
@@ -294,6 +334,15 @@ CaseResult run_case(const config::SweepPlan& plan, std::size_t index) {
                                 *std::max_element(outer.begin(), outer.end()));
           break;
         }
+        case config::OutputType::dominant_frequency:
+        case config::OutputType::dominant_amplitude: {
+          const auto [f, a] =
+              dominant_line(signal::amplitude_spectrum(x, c.simulation.sample_rate,
+                                                       signal::Window::flattop, true),
+                            o.band_low, o.band_high);
+          outputs[k] = o.type == config::OutputType::dominant_frequency ? f : a;
+          break;
+        }
         case config::OutputType::amplitude: {
           double frequency = o.frequency;
           if (o.family != config::Family::none) {
@@ -329,7 +378,11 @@ CaseResult run_case(const config::SweepPlan& plan, std::size_t index) {
   } catch (const std::exception& error) {  // e.g. too short a window for a spectrum
     result.message = std::string("error: ") + error.what();
   }
-  if (!result.ok) std::fill(result.outputs.begin(), result.outputs.end(), kNaN);
+  if (!result.ok) {
+    std::fill(result.outputs.begin(), result.outputs.end(), kNaN);
+    result.final_state.clear();
+    result.final_angles.clear();
+  }
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
@@ -349,6 +402,15 @@ std::string encode(const CaseResult& r) {
   }
   out += escape(r.message);
   out += ' ';
+  // Continuation sweeps: the final state and shaft angles, so that a resumed sweep continues
+  // a chain from the journal (absent otherwise: older journals read the same).
+  if (!r.final_state.empty() || !r.final_angles.empty()) {
+    out += "S ";
+    put(out, r.final_state.size());
+    for (double v : r.final_state) put(out, v);
+    put(out, r.final_angles.size());
+    for (double v : r.final_angles) put(out, v);
+  }
   out += fmt::format("{:016x}", config::fnv1a(out));
   return out;
 }
@@ -376,6 +438,13 @@ CaseResult decode(const std::string& line) {
     for (double& v : s) v = in.number();
   }
   r.message = unescape(in.token());
+  if (!in.rest.empty()) {
+    if (in.token() != "S") throw std::invalid_argument("trailing fields");
+    r.final_state.resize(in.count());
+    for (double& v : r.final_state) v = in.number();
+    r.final_angles.resize(in.count());
+    for (double& v : r.final_angles) v = in.number();
+  }
   if (!in.rest.empty()) throw std::invalid_argument("trailing fields");
   return r;
 }

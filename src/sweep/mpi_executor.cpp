@@ -33,6 +33,7 @@
 #include <string>
 
 #include "raceway/config/sweep_file.hpp"
+#include "raceway/core/error.hpp"
 #include "raceway/sweep/executor.hpp"
 
 #ifdef RACEWAY_WITH_MPI
@@ -281,6 +282,12 @@ SweepSummary run_mpi(const config::SweepPlan& plan, const std::string& output,
                      const SweepOptions& options) {
   const MpiSession session;
   if (session.size() == 1) return run_local(plan, output, options);
+  if (plan.continued_axis >= 0) {  // every rank reads the same plan: all refuse alike
+    throw InputError({plan.path, 0}, "sweep.axis.continuation", "true",
+                     "a continuation sweep runs its chains on local threads only (not yet "
+                     "on MPI ranks)",
+                     "raceway sweep SWEEP.toml -o OUT --jobs N without mpirun");
+  }
   if (session.rank() == coordinator) return coordinate(plan, output, options, session.size());
   work(plan);
   return SweepSummary{};

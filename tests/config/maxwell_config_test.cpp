@@ -23,10 +23,10 @@ std::string mount_text() {
 TEST(MaxwellConfig, MountExampleOwnsOneFirstOrderState) {
   const Case c = read_case_text(mount_text(), "mount.toml");
   const model::System& s = c.system;
-  ASSERT_EQ(s.maxwells.size(), 1u);
-  EXPECT_EQ(s.maxwells[0].name, "mount_arm");
-  EXPECT_DOUBLE_EQ(s.maxwells[0].stiffness[2], 4e5);
-  EXPECT_DOUBLE_EQ(s.maxwells[0].damping[2], 400.0);
+  ASSERT_EQ(s.viscoelastic.size(), 1u);
+  EXPECT_EQ(s.viscoelastic[0].name, "mount_arm");
+  EXPECT_DOUBLE_EQ(s.viscoelastic[0].branches[0].series_stiffness[2], 4e5);
+  EXPECT_DOUBLE_EQ(s.viscoelastic[0].branches[0].damping[2], 400.0);
   EXPECT_EQ(s.dof_count, 1);
   EXPECT_EQ(s.first_order_count, 1);
   ASSERT_EQ(s.blocks.size(), 2u);

@@ -34,14 +34,8 @@ Body ground_body(const char* name, BodyKind kind = BodyKind::ground) {
   return b;
 }
 
-MaxwellElement maxwell(int a, int b, int dof, double k, double c) {
-  MaxwellElement e;
-  e.name = "arm";
-  e.body_a = a;
-  e.body_b = b;
-  e.stiffness[dof] = k;
-  e.damping[dof] = c;
-  return e;
+ViscoelasticElement maxwell(int a, int b, int dof, double k, double c) {
+  return maxwell_element("arm", a, b, dof, k, c);
 }
 
 // Ends held, spring stretched by s0 at t = 0 (w(0) = −s0 with Δ = 0): the force relaxes as
@@ -50,7 +44,7 @@ TEST(Maxwell, StressRelaxationFollowsTheExponential) {
   const double k = 2e5, c = 400.0, s0 = 1e-4;  // τ = 2 ms
   System system;
   system.bodies = {ground_body("ground"), ground_body("frame")};
-  system.maxwells = {maxwell(1, 0, 0, k, c)};
+  system.viscoelastic = {maxwell(1, 0, 0, k, c)};
   finalise(system);
   ASSERT_EQ(system.dof_count, 0);
   ASSERT_EQ(system.first_order_count, 1);
@@ -65,7 +59,7 @@ TEST(Maxwell, StressRelaxationFollowsTheExponential) {
         std::vector<double> ydot(1);
         rhs(system, data, t, y.data(), ydot.data());
         const double expected = k * s0 * std::exp(-t / tau);
-        worst = std::max(worst, std::abs(data.maxwell_force[0][0] - expected) / (k * s0));
+        worst = std::max(worst, std::abs(data.viscoelastic_force[0][0] - expected) / (k * s0));
         ++outputs;
         return true;
       });
@@ -84,7 +78,7 @@ TEST(Maxwell, HarmonicResponseToBaseMotionMatchesTheClosedForm) {
   const double amplitude = -acceleration / (omega * omega);
   System system;
   system.bodies = {ground_body("ground"), ground_body("table", BodyKind::base)};
-  system.maxwells = {maxwell(1, 0, 0, k, c)};
+  system.viscoelastic = {maxwell(1, 0, 0, k, c)};
   system.excitation = BaseExcitation::sine(frequency, acceleration);
   system.excited = true;
   system.excitation_axis = 0;
@@ -102,8 +96,8 @@ TEST(Maxwell, HarmonicResponseToBaseMotionMatchesTheClosedForm) {
         worst = std::max(worst, std::abs(y[0] - w) / std::abs(amplitude));
         std::vector<double> ydot(1);
         rhs(system, data, t, y.data(), ydot.data());
-        worst = std::max(worst, std::abs(data.maxwell_force[0][0] - k * (d - w)) / scale);
-        if (t > 0.1) steady_peak = std::max(steady_peak, std::abs(data.maxwell_force[0][0]));
+        worst = std::max(worst, std::abs(data.viscoelastic_force[0][0] - k * (d - w)) / scale);
+        if (t > 0.1) steady_peak = std::max(steady_peak, std::abs(data.viscoelastic_force[0][0]));
         return true;
       });
   ASSERT_TRUE(outcome.complete) << outcome.message;
@@ -122,7 +116,7 @@ System mass_on_maxwell(double mass, double k, double c) {
   body.mass = mass;
   body.state_index[0] = 0;
   system.bodies = {ground_body("ground"), body};
-  system.maxwells = {maxwell(1, 0, 0, k, c)};
+  system.viscoelastic = {maxwell(1, 0, 0, k, c)};
   finalise(system);
   return system;
 }
@@ -180,8 +174,8 @@ TEST(Maxwell, StandardLinearSolidMountRootsSolveTheCubic) {
 
 TEST(Maxwell, StateBlocksLayoutAndLabels) {
   System system = mass_on_maxwell(1.0, 1e4, 10.0);
-  system.maxwells[0].stiffness[1] = 2e4;
-  system.maxwells[0].damping[1] = 20.0;
+  system.viscoelastic[0].branches[0].series_stiffness[1] = 2e4;
+  system.viscoelastic[0].branches[0].damping[1] = 20.0;
   system.bodies[1].state_index[1] = 0;
   finalise(system);
   ASSERT_EQ(system.dof_count, 2);
@@ -190,7 +184,7 @@ TEST(Maxwell, StateBlocksLayoutAndLabels) {
   EXPECT_EQ(system.blocks[0].order, StateOrder::second);
   EXPECT_EQ(system.blocks[0].owner_name, "mass");
   EXPECT_EQ(system.blocks[1].order, StateOrder::first);
-  EXPECT_EQ(system.blocks[1].owner, StateOwner::maxwell);
+  EXPECT_EQ(system.blocks[1].owner, StateOwner::viscoelastic);
   EXPECT_EQ(system.blocks[1].offset, 0);
   EXPECT_EQ(system.blocks[1].size, 2);
   EXPECT_EQ(state_label(system, 0), "mass.x");
@@ -213,7 +207,7 @@ TEST(Maxwell, StateBlocksLayoutAndLabels) {
 
 TEST(Maxwell, NeedsBothStiffnessAndDamping) {
   System system = mass_on_maxwell(1.0, 1e4, 10.0);
-  system.maxwells[0].damping[0] = 0.0;
+  system.viscoelastic[0].branches[0].damping[0] = 0.0;
   EXPECT_THROW(finalise(system), std::invalid_argument);
 }
 

@@ -73,8 +73,19 @@ enum class StiffnessAngle {
 /// Which element law a model uses (dispatch once per evaluate, not per element).
 enum class ElementLaw { ball, roller };
 
+/// Load–deflection law of a ball contact.
+enum class ContactLaw {
+  hertz,  ///< Q = K δ^{3/2} (Hertz point contact)
+  /// Q = k δ with k the Hertz tangent stiffness at a reference load Q_ref,
+  /// k = dQ/dδ = 3/2 K^{2/3} Q_ref^{1/3} (K at the free contact angle): the linear bearing model
+  /// the thesis compares with Hertz (Fig. 6.32). Balls only; the contact still cannot pull.
+  linear,
+};
+
 struct ModelOptions {
   StiffnessAngle stiffness_angle = StiffnessAngle::actual;
+  ContactLaw contact_law = ContactLaw::hertz;
+  double reference_load = 0.0;  ///< Q_ref [N] of the linear law (> 0 with ContactLaw::linear)
   contact::HertzMethod hertz_method = contact::HertzMethod::exact;
   int roller_slices = 20;              ///< n_s, slices per roller (rollers only), 1..1000
   double first_element_azimuth = 0.0;  ///< ψ₀ [rad], azimuth of element 0

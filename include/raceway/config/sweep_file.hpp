@@ -39,6 +39,10 @@ struct Axis {
   std::string label;                ///< name of the label column, "" = none
   std::vector<std::string> labels;  ///< one per value when label is set
   int group = 0;                    ///< axes of one group vary together (zip, LHS)
+  /// Continuation: each case along this axis starts from the previous case's final state.
+  bool continuation = false;
+  std::string order = "up";            ///< "up", "down" or "up_down" (values expanded so)
+  std::vector<std::string> direction;  ///< per (expanded) value: "up" or "down"
 };
 
 /// The value of every axis per case, in the form stored in /parameters.
@@ -64,6 +68,8 @@ enum class OutputType {
   kurtosis,              ///< ⟨(x − μ)⁴⟩/σ⁴, 3 for a Gaussian, 1.5 for a sine
   share_beyond_3_sigma,  ///< fraction of samples with |x − μ| > 3σ (0.0027 for a Gaussian)
   amplitude,
+  dominant_frequency,  ///< frequency of the strongest line of the flat-top spectrum in a band
+  dominant_amplitude,  ///< its amplitude
   max_element_load,
   max_pressure
 };
@@ -88,7 +94,9 @@ struct OutputSpec {
   std::string frequency_text;  ///< as written ("2*outer", "280 Hz")
   bool envelope = false;       ///< spectrum = "envelope" (automatic band) else amplitude
   std::string bearing;         ///< bearing connector (families, element load, pressure)
-  std::string unit;            ///< of the output value
+  double band_low = 0.0;       ///< dominant_*: band [Hz] searched (DC bin excluded)
+  double band_high = 0.0;
+  std::string unit;  ///< of the output value
   std::string description;
 };
 
@@ -123,6 +131,11 @@ struct SweepPlan {
     std::uint64_t seed = 0;   ///< with the case index and signal, seeds each record's noise
   } noise;
   std::vector<std::string> case_texts;  ///< case_text(i) of every case, built once by read_sweep
+  /// Continuation (docs/sweep.md): the continued axis (−1 = none) and the chains, each the
+  /// case indices that share every other axis value, in the continued axis' order. A chain is
+  /// the unit of parallel work; the label column "continuation" says "up" or "down" per case.
+  int continued_axis = -1;
+  std::vector<std::vector<std::size_t>> chains;
 
   /// The case TOML of case i (0 ≤ i < case_count): base with the axis values applied.
   const std::string& case_text(std::size_t index) const { return case_texts.at(index); }

@@ -39,6 +39,9 @@ class SpeedProfile {
   /// Angle (exact integral of the speed from t = 0), speed and acceleration at time t [s].
   /// Negative t follows the constant speed before the first knot.
   SpeedState at(double t) const;
+  /// Add `angle` [rad] to the angle at every time (a run that continues another's rotation:
+  /// continuation sweeps).
+  void shift_angle(double angle);
 
   /// Largest |speed| [rad/s] reached (for step-size and output-rate checks).
   double max_speed() const;
@@ -56,6 +59,7 @@ class SpeedProfile {
   std::vector<double> time_;   ///< knot times [s] (n)
   std::vector<double> speed_;  ///< knot speeds [rad/s] (n)
   std::vector<double> angle_;  ///< θ(t_k) [rad] (n)
+  double angle_offset_ = 0.0;  ///< added by shift_angle (also before the first knot)
   std::vector<double> slope_;  ///< α_k on [t_k, t_{k+1}) [rad/s^2] (n − 1)
   std::string kind_;           ///< "constant", "ramp" or "table" (for description())
 };

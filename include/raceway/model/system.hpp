@@ -26,14 +26,15 @@
 //
 // State layout (DESIGN.md §6 "state blocks"): y = [q (n), q̇ (n), z (m)]. q holds the
 // second-order DOFs of the bodies, z the first-order states that connectors own (a Maxwell
-// element's dashpot stroke, a friction bristle of a spring; later elastomer and element states).
+// element's dashpot stroke, an elastomer branch's series node, a friction bristle of a spring).
 // Every owner declares one StateBlock: where its states sit, their names and units for the
 // recorder, and it is the only writer of its block's derivatives. Stateless connectors (bearings,
-// gaps, springs without Dahl friction) own no block and cost nothing extra. With m = 0 the layout is exactly the
-// historical [q, q̇].
+// gaps, springs without Dahl friction) own no block and cost nothing extra. With m = 0 the layout
+// is exactly the historical [q, q̇].
 #pragma once
 
 #include <array>
+#include <complex>
 #include <span>
 #include <string>
 #include <vector>
@@ -103,34 +104,70 @@ struct BearingConnector {
   surface::SurfaceModel surface;
 };
 
-/// Maxwell element: a spring k in series with a dashpot c between two bodies, per DOF. Its
-/// first-order state is the dashpot stroke w; with Δ = q_A − q_B (at the two points)
-///   c ẇ = k (Δ − w),   force on body B  f = k (Δ − w) = c ẇ,  on body A −f,
-/// so a held deflection relaxes with τ = c/k and K*(ω) = k iωc/(k + iωc) (thesis ch. 7 builds its
-/// viscoelastic supports from such arms). In statics the element is relaxed (w = Δ, f = 0).
-struct MaxwellElement {
+/// One standard-linear-solid branch of a viscoelastic element, per DOF (thesis ch. 7, Fig. 7.9):
+/// a spring K0 in series with a Kelvin–Voigt pair (spring K1 ∥ dashpot c1). Its first-order
+/// state is the deflection u of the K1 ∥ c1 pair (the series node, relative to body B); with Δ
+/// the relative displacement of the two points
+///   c1 u̇ = K0 (Δ − u) − K1 u,   force on body B  f = K0 (Δ − u),
+/// so K*(ω) = K0 (K1 + iωc1) / (K0 + K1 + iωc1): relaxed (ω → 0) K0 K1/(K0 + K1), glassy (ω → ∞)
+/// K0, one relaxation time τ = c1/(K0 + K1). K1 = 0 is a Maxwell arm (spring K0 in series with
+/// the dashpot c1, u its stroke). Several branches in parallel are a Prony series.
+struct StandardSolidBranch {
+  std::array<double, kDofCount> series_stiffness{};    ///< K0 [N/m] or [N m/rad], 0 = DOF absent
+  std::array<double, kDofCount> parallel_stiffness{};  ///< K1, ≥ 0 (0: a Maxwell arm)
+  std::array<double, kDofCount> damping{};             ///< c1 [N s/m] or [N m s/rad], > 0
+  /// Index of u in the first-order part z of the state (finalise), −1 = DOF absent.
+  std::array<int, kDofCount> state_index{-1, -1, -1, -1, -1};
+};
+
+enum class ViscoelasticKind {
+  maxwell,    ///< `type = "maxwell"`: one branch with K1 = 0, nothing in parallel
+  elastomer,  ///< `type = "elastomer"`: Kelvin–Voigt part and any number of branches
+};
+
+/// Linear viscoelastic connector between two bodies, per DOF (thesis ch. 5 and 7: elastomer
+/// buttons, ring cartridges and O-rings as external dampers): a Kelvin–Voigt part (spring k_e ∥
+/// dashpot c_e, stateless), a static preload force, and standard-solid branches in parallel
+/// (StandardSolidBranch), each owning one first-order state per DOF. Force on body B
+///   f = k_e Δ + c_e Δ̇ + preload + Σ_j K0_j (Δ − u_j),   on body A −f,
+/// K*(ω) = k_e + iωc_e + Σ_j K0_j (K1_j + iωc1_j)/(K0_j + K1_j + iωc1_j). In statics every branch
+/// is relaxed, u_j = K0_j Δ/(K0_j + K1_j) (a Maxwell arm carries no static load).
+struct ViscoelasticElement {
   std::string name;
+  ViscoelasticKind kind = ViscoelasticKind::elastomer;
   int body_a = -1;
   int body_b = -1;
   double position_a = 0.0;  ///< axial offset on body A [m]
   double position_b = 0.0;
-  std::array<double, kDofCount> stiffness{};  ///< k [N/m] or [N m/rad], 0 = DOF absent
-  std::array<double, kDofCount> damping{};    ///< c [N s/m] or [N m s/rad]
-  /// Index of w in the first-order part z of the state (finalise), −1 = DOF absent.
-  std::array<int, kDofCount> state_index{-1, -1, -1, -1, -1};
+  std::array<bool, kDofCount> active{};           ///< DOFs the element acts along
+  std::array<double, kDofCount> stiffness{};      ///< k_e (Kelvin–Voigt spring), ≥ 0
+  std::array<double, kDofCount> damping{};        ///< c_e (Kelvin–Voigt dashpot), ≥ 0
+  std::array<double, kDofCount> preload_force{};  ///< [N] or [N m], pushes A towards −, B +
+  std::vector<StandardSolidBranch> branches;
 };
+
+/// A Maxwell element (a spring k in series with a dashpot c, c ẇ = k (Δ − w), f = k (Δ − w),
+/// τ = c/k) along `dof`: the viscoelastic element with one branch, K1 = 0.
+ViscoelasticElement maxwell_element(std::string name, int body_a, int body_b, int dof, double k,
+                                    double c);
+
+/// K*(ω) = K′ + iK″ of an element along `dof` at angular frequency ω [rad/s] (closed form).
+std::complex<double> complex_stiffness(const ViscoelasticElement& e, int dof, double omega);
+
+/// Relaxed (static) stiffness k_e + Σ K0 K1/(K0 + K1) along `dof`.
+double relaxed_stiffness(const ViscoelasticElement& e, int dof);
 
 enum class StateOrder {
   second,  ///< DOFs with q and q̇ (bodies)
   first,   ///< states with their own first-order law (connector internals)
 };
 
-enum class StateOwner { body, maxwell, spring };
+enum class StateOwner { body, viscoelastic, spring };
 
 /// One owner's contiguous part of the state vector (DESIGN.md §6).
 struct StateBlock {
   StateOwner owner = StateOwner::body;
-  int owner_index = -1;  ///< into System::bodies, System::maxwells or System::springs
+  int owner_index = -1;  ///< into System::bodies, System::viscoelastic or System::springs
   std::string owner_name;
   StateOrder order = StateOrder::second;
   /// Second order: index of the first DOF in q (its velocity is at n + offset in y).
@@ -222,7 +259,7 @@ struct System {
   std::vector<SpringDamper> springs;
   std::vector<Gap> gaps;
   std::vector<Load> loads;
-  std::vector<MaxwellElement> maxwells;
+  std::vector<ViscoelasticElement> viscoelastic;  ///< maxwell and elastomer connectors
   std::vector<SpeedProfile> speed_profiles;
   BaseExcitation excitation = BaseExcitation::none();
   bool excited = false;             ///< an excitation moves the base body
@@ -262,8 +299,9 @@ struct SystemData {
   std::vector<std::array<double, kDofCount>> spring_force;  ///< on body B, per spring, last rhs
   /// The friction part of spring_force (on body B), per spring, at the last rhs.
   std::vector<std::array<double, kDofCount>> spring_friction;
-  std::vector<std::array<double, kDofCount>> maxwell_force;  ///< on body B, per Maxwell, last rhs
-  std::vector<double> first_order_rate;                      ///< ż (m) at the last rhs
+  /// On body B, per viscoelastic element, at the last rhs.
+  std::vector<std::array<double, kDofCount>> viscoelastic_force;
+  std::vector<double> first_order_rate;  ///< ż (m) at the last rhs
   long long rhs_evaluations = 0;
 };
 

@@ -132,12 +132,19 @@ class CaseRun {
   /// (t = 0 included). Never throws for a diverging run: the Outcome says what happened.
   solver::Outcome integrate(const RowSink& sink);
 
+  /// Start from this state y (2n + m) instead of the equilibrium (continuation sweeps).
+  /// raceway::ComputeError when its size is not the case's.
+  void start_from(std::vector<double> state);
+  /// The state at the last output time of integrate() (the initial state before it runs).
+  const std::vector<double>& final_state() const { return final_state_; }
+
  private:
   const config::Case* case_;
   model::SystemData data_;
   std::vector<double> initial_;
   int equilibrium_iterations_ = 0;
   std::vector<double> equilibrium_;
+  std::vector<double> final_state_;
   Recorder recorder_;
 };
 

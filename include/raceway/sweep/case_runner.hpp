@@ -18,12 +18,22 @@ struct CaseResult {
   std::vector<double> outputs;               ///< one per plan.outputs, NaN when failed
   std::vector<std::vector<double>> signals;  ///< one per plan.record, record_samples each
   double wall_seconds = 0.0;
+  /// Continuation sweeps only (empty otherwise): the state y at the end of the run and the
+  /// angle of each speed profile there, where the next case of the chain starts.
+  std::vector<double> final_state;
+  std::vector<double> final_angles;
 };
 
 /// Run case `index` of the plan. Never throws for a bad or diverging case: an InputError or
 /// ComputeError of the case, or a solver Outcome that did not complete, makes ok = false with the
 /// message (outputs NaN; recorded signals keep what was recorded, NaN after it).
-CaseResult run_case(const config::SweepPlan& plan, std::size_t index);
+///
+/// Continuation: with `previous` (the case before it in its chain) ok, the case starts from its
+/// final state with its speed profiles' angles continued, and returns its own final state. A
+/// deterministic function of (plan, index, previous), so a chain gives the same bits in any
+/// executor and when resumed from the journal.
+CaseResult run_case(const config::SweepPlan& plan, std::size_t index,
+                    const CaseResult* previous = nullptr);
 
 /// One line (no '\n'), lossless: doubles in shortest round-trip form, the message escaped, a
 /// checksum at the end so that a torn or corrupted line is recognised.

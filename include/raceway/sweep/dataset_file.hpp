@@ -76,6 +76,8 @@ class DatasetStore {
 
   /// Case indices not in the journal, ascending.
   std::vector<std::size_t> pending() const;
+  /// The recorded result of case i (from the journal or this run), nullopt when not run.
+  const std::optional<CaseResult>& result(std::size_t i) const { return results_.at(i); }
   std::size_t resumed() const { return resumed_; }
   std::size_t done() const { return done_; }
   std::size_t failed() const { return failed_; }

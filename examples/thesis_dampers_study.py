@@ -1,0 +1,134 @@
+#!/usr/bin/python3
+"""Thesis ch. 7 (Akturk 1993, Figs. 7.14-7.16, eq. 7.9): elastomer dampers on the 3-DOF shaft.
+
+For the shaft of examples/thesis_3dof_viton90.toml (5.5 kg, two 8-ball bearings, 10 N preload,
+unbalance e = 0.5 um) without dampers and with each damper of data/elastomers.toml under the
+outer rings, this script
+  1. takes the resonance speed `raceway modes` predicts (the damped radial mode of the augmented
+     first-order system, 1x unbalance: speed = 60 f_d),
+  2. runs a run-up sweep (`raceway sweep`, continuation, 10 000-40 000 rpm every 500 rpm, 0.5 s
+     per speed) and reads the peak of the shaft's peak-to-peak x vibration and its speed,
+  3. prints both beside the thesis' values (Fig. 7.14: 38 000-40 000 rpm without dampers;
+     eq. 7.9: 26 000 rpm buttons, 25 500 rpm Viton 90, 15 000 rpm Buna-N) and eq. 7.9 evaluated
+     with the printed Voigt constants, and says where they differ and why.
+
+    /usr/bin/python3 examples/thesis_dampers_study.py [--raceway build/bin/raceway] [--jobs 2]
+        [--step 500] [--damper viton_90 ...]
+
+Only the standard library and h5py (Debian python3-h5py) are used.
+"""
+import argparse
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BASE = os.path.join(HERE, "thesis_3dof_viton90.toml")
+
+# Thesis values: resonance speed [rpm] (eq. 7.9, except "none": Fig. 7.14) and the Voigt
+# constants of Figs. 7.8, 7.10, 7.11 (K0, K1 [N/m]).
+THESIS = {
+    "none": {"rpm": 39000, "where": "Fig. 7.14 (between 38 000 and 40 000 rpm)"},
+    "polybutadiene_buttons": {"rpm": 26000, "where": "eq. 7.9", "k0": 4.086e7, "k1": 6.974e7},
+    "viton_90": {"rpm": 25500, "where": "eq. 7.9", "k0": 7.0e7, "k1": 3.425e7},
+    "buna_n": {"rpm": 15000, "where": "eq. 7.9", "k0": 1.941e7, "k1": 1.14e7},
+}
+K_WOD = 8.7e7  # thesis: equivalent stiffness without dampers [N/m], from 38 000 rpm
+MASS = 5.5
+
+
+def eq_7_9(k0, k1):
+    """1/K = 1/K_wod + 1/K0 + 1/K1 per support (two supports, one damper each) -> rpm."""
+    k_side = 1.0 / (2.0 / K_WOD + 1.0 / k0 + 1.0 / k1)
+    return math.sqrt(2.0 * k_side / MASS) / (2.0 * math.pi) * 60.0
+
+
+def case_text(base, damper):
+    """The base case with the O-rings replaced by `damper`, or removed ("none")."""
+    if damper == "none":
+        # Without dampers the outer rings sit in the housing: bearings straight to ground.
+        text = re.sub(r'between = \["shaft", "(front|rear)_ring"\]\npositions = \["([^"]*)", "0 mm"\]',
+                      r'between = ["shaft", "ground"]\npositions = ["\2", "\2"]', base)
+        text = re.sub(r"\n# The outer rings.*?\n(?=\[\[connector\]\])", "\n", text, flags=re.S)
+        text = re.sub(r"\n# Viton 90 O-rings.*", "\n", text, flags=re.S)
+        return text
+    return re.sub(r'k0 = "[^"]*"\nk1 = "[^"]*"\nc1 = "[^"]*"', f'material = "{damper}"', base)
+
+
+def modes_rpm(raceway, case):
+    out = json.loads(subprocess.run([raceway, "modes", case, "--json"], check=True,
+                                    capture_output=True, text=True).stdout)
+    radial = [d for d in out["damped_modes"] if d["dominant_dof"] in ("shaft.x", "shaft.y")]
+    f = min(d["frequency"] for d in radial) if radial else float("nan")
+    return 60.0 * f
+
+
+def sweep_peak(raceway, work, case, step, jobs):
+    import h5py  # noqa: PLC0415 (only needed here)
+    values = ", ".join(f'"{s} rpm"' for s in range(10000, 40001, step))
+    sweep = os.path.join(work, "sweep.toml")
+    open(sweep, "w").write(f"""[sweep]
+base = "{os.path.basename(case)}"
+[[sweep.axis]]
+key = "body[shaft].speed.speed"
+values = [{values}]
+continuation = true
+order = "up"
+[[sweep.output]]
+name = "x_pp"
+type = "peak_to_peak"
+signal = "shaft.x"
+skip = "0.25 s"
+""")
+    out = os.path.join(work, "sweep.h5")
+    subprocess.run([raceway, "sweep", sweep, "-o", out, "--jobs", str(jobs), "--quiet",
+                    "--restart"], check=True, capture_output=True, text=True)
+    with h5py.File(out, "r") as f:
+        speed = f["parameters/body[shaft].speed.speed"][:]
+        x_pp = f["outputs/x_pp"][:]
+    k = max(range(len(x_pp)), key=lambda i: x_pp[i] if x_pp[i] == x_pp[i] else -1.0)
+    return speed[k], x_pp[k]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--raceway", default=os.path.join(HERE, "..", "build", "bin", "raceway"))
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--step", type=int, default=500, help="speed step [rpm]")
+    parser.add_argument("--damper", action="append", choices=list(THESIS))
+    args = parser.parse_args()
+    base = open(BASE).read()
+    print(f"{'damper':>22} {'modes [rpm]':>12} {'sweep peak [rpm]':>17} {'x_pp [um]':>10} "
+          f"{'eq. 7.9 [rpm]':>14} {'thesis [rpm]':>13}")
+    with tempfile.TemporaryDirectory() as work:
+        for damper in args.damper or list(THESIS):
+            case = os.path.join(work, "case.toml")
+            open(case, "w").write(case_text(base, damper))
+            predicted = modes_rpm(args.raceway, case)
+            peak_rpm, peak = sweep_peak(args.raceway, work, case, args.step, args.jobs)
+            t = THESIS[damper]
+            ours = eq_7_9(t["k0"], t["k1"]) if "k0" in t else float("nan")
+            print(f"{damper:>22} {predicted:12.0f} {peak_rpm:17.0f} {1e6 * peak:10.3g} "
+                  f"{ours:14.0f} {t['rpm']:13.0f}  ({t['where']})", flush=True)
+    print("""
+Where they differ and why:
+ - eq. 7.9 with the thesis' own constants (one damper per bearing, K_wod = 8.7e7 N/m from its
+   38 000 rpm) gives 23 200 / 22 350 / 14 300 rpm, not the printed 26 000 / 25 500 / 15 000:
+   no single count of dampers per support reproduces all three (Viton 90 needs 1.55, Buna-N 1.12;
+   docs/dampers.md). The thesis calls its eq. 7.9 values rough.
+ - eq. 7.9 uses K0 + K1 in series (the glassy limit of the K1 || c1 pair taken as K1 alone) and
+   drops the 100 g ring; the simulated resonance is that of the damped mode at the frequency
+   dependent K*(w), which `raceway modes` gives exactly from the augmented first-order system.
+ - The bearings here are our reconstruction (the thesis gives no dimensions;
+   examples/thesis_3dof.toml, radial f_n 483 Hz = 29 000 rpm at rest), so the no-damper
+   resonance is not the thesis' 38 000 rpm, and every speed with dampers follows that choice:
+   compare the ratios with and without dampers, not the speeds.""")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,146 @@
+// `raceway damper [DAMPER.toml] [--material NAME] [--from F --to F --points N] [--json]`: the
+// complex stiffness K*(f) = K′ + iK″ of an elastomer damper and its loss factor η = K″/K′ over a
+// log-spaced frequency range (thesis ch. 7, docs/dampers.md), from a damper file ([damper] with
+// the keys of an `elastomer` connector) or an entry of the shipped table; `--list` prints the
+// table with its sources.
+#include <fmt/core.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "raceway/config/damper_config.hpp"
+#include "raceway/core/error.hpp"
+#include "raceway/model/system.hpp"
+
+namespace raceway::app {
+
+void add_damper_command(CLI::App& app) {
+  struct Options {
+    std::string file;
+    std::string material;
+    std::string from;
+    std::string to;
+    int points = 0;
+    bool list = false;
+    bool json = false;
+  };
+  static Options o;
+  auto* cmd = app.add_subcommand(
+      "damper", "Complex stiffness K'(f), K''(f) and loss factor of an elastomer damper");
+  cmd->add_option("DAMPER", o.file, "Damper file (TOML with a [damper] table, docs/dampers.md)");
+  cmd->add_option("--material", o.material, "An entry of the shipped table (see --list)");
+  cmd->add_option("--from", o.from, "Lowest frequency, e.g. \"10 Hz\" (default 10 Hz)");
+  cmd->add_option("--to", o.to, "Highest frequency, e.g. \"10 kHz\" (default 10 kHz)");
+  cmd->add_option("--points", o.points, "Number of log-spaced frequencies (default 31)");
+  cmd->add_flag("--list", o.list, "List the shipped damper table with its sources");
+  cmd->add_flag("--json", o.json, "Print JSON (SI)");
+  cmd->callback([] {
+    const auto& table = config::damper_materials();
+    if (o.list) {
+      if (o.json) {
+        nlohmann::json entries = nlohmann::json::array();
+        for (const auto& m : table) {
+          entries.push_back({{"name", m.name},
+                             {"k0", m.k0},
+                             {"k1", m.k1},
+                             {"c1", m.c1},
+                             {"damper", m.damper},
+                             {"source", m.source}});
+        }
+        print_json({{"dampers", entries}});
+        return;
+      }
+      for (const auto& m : table) {
+        fmt::print("{}: K0 = {:.4g} N/m, K1 = {:.4g} N/m, c1 = {:.4g} N*s/m\n  {}\n  {}\n", m.name,
+                   m.k0, m.k1, m.c1, m.damper, m.source);
+      }
+      return;
+    }
+    if (o.file.empty() == o.material.empty()) {
+      throw InputError(command_line, o.file.empty() ? "--material" : "DAMPER", "",
+                       "give either a damper file or --material, exactly one",
+                       "raceway damper DAMPER.toml, or raceway damper --material viton_90 "
+                       "(--list shows the table)");
+    }
+    config::DamperFile d;
+    if (!o.file.empty()) {
+      d = config::read_damper_file(o.file);
+    } else {
+      const config::DamperMaterial* m = config::find_damper_material(o.material);
+      if (m == nullptr) {
+        std::string names;
+        for (const auto& entry : table) names += (names.empty() ? "" : ", ") + entry.name;
+        throw InputError(command_line, "--material", o.material,
+                         "not in the elastomer table (data/elastomers.toml)", "one of " + names);
+      }
+      d.material = m->name;
+      d.element = model::maxwell_element(m->name, 1, 0, 0, m->k0, m->c1);
+      d.element.kind = model::ViscoelasticKind::elastomer;
+      d.element.branches[0].parallel_stiffness[0] = m->k1;
+    }
+    if (!o.from.empty())
+      d.from = parse_option_quantity(o.from, units::Dimension::frequency, "--from");
+    if (!o.to.empty()) d.to = parse_option_quantity(o.to, units::Dimension::frequency, "--to");
+    if (o.points != 0) d.points = o.points;
+    if (!(d.from > 0.0 && d.to > d.from)) {
+      throw InputError(command_line, "--to", o.to, "the range must have 0 < from < to",
+                       "e.g. --from \"100 Hz\" --to \"1 kHz\"");
+    }
+    if (d.points < 2 || d.points > 10000) {
+      throw InputError(command_line, "--points", std::to_string(d.points), "out of range",
+                       "an integer 2 to 10000");
+    }
+    const model::ViscoelasticElement& e = d.element;
+    std::vector<double> f(static_cast<std::size_t>(d.points));
+    for (int i = 0; i < d.points; ++i) {
+      f[static_cast<std::size_t>(i)] =
+          d.from * std::pow(d.to / d.from, static_cast<double>(i) / (d.points - 1));
+    }
+    const double relaxed = model::relaxed_stiffness(e, 0);
+    if (o.json) {
+      nlohmann::json rows = nlohmann::json::array();
+      for (double fi : f) {
+        const auto k = model::complex_stiffness(e, 0, 2.0 * units::pi * fi);
+        rows.push_back({{"frequency", fi},
+                        {"storage_stiffness", k.real()},
+                        {"loss_stiffness", k.imag()},
+                        {"loss_factor", k.imag() / k.real()}});
+      }
+      nlohmann::json branches = nlohmann::json::array();
+      for (const auto& br : e.branches) {
+        branches.push_back({{"k0", br.series_stiffness[0]},
+                            {"k1", br.parallel_stiffness[0]},
+                            {"c1", br.damping[0]},
+                            {"relaxation_time",
+                             br.damping[0] / (br.series_stiffness[0] + br.parallel_stiffness[0])}});
+      }
+      print_json({{"damper", e.name},
+                  {"material", d.material},
+                  {"kelvin_voigt", {{"stiffness", e.stiffness[0]}, {"damping", e.damping[0]}}},
+                  {"branches", branches},
+                  {"relaxed_stiffness", relaxed},
+                  {"response", rows}});
+      return;
+    }
+    fmt::print("{}: relaxed (static) stiffness {:.4g} N/m\n", e.name, relaxed);
+    for (const auto& br : e.branches) {
+      fmt::print("  branch K0 = {:.4g} N/m, K1 = {:.4g} N/m, c1 = {:.4g} N*s/m, tau = {:.4g} s\n",
+                 br.series_stiffness[0], br.parallel_stiffness[0], br.damping[0],
+                 br.damping[0] / (br.series_stiffness[0] + br.parallel_stiffness[0]));
+    }
+    if (e.stiffness[0] != 0.0 || e.damping[0] != 0.0) {
+      fmt::print("  Kelvin-Voigt k = {:.4g} N/m, c = {:.4g} N*s/m\n", e.stiffness[0], e.damping[0]);
+    }
+    fmt::print("{:>12} {:>14} {:>14} {:>10}\n", "f [Hz]", "K' [N/m]", "K'' [N/m]", "eta");
+    for (double fi : f) {
+      const auto k = model::complex_stiffness(e, 0, 2.0 * units::pi * fi);
+      fmt::print("{:>12.5g} {:>14.6g} {:>14.6g} {:>10.4g}\n", fi, k.real(), k.imag(),
+                 k.imag() / k.real());
+    }
+  });
+}
+
+}  // namespace raceway::app
