@@ -172,8 +172,11 @@ INSTANTIATE_TEST_SUITE_P(
                  9, "\"90 deg\"", "out of range", "[0 deg, 90 deg)"},
         RuleCase{"contact_angle_negative", kBall + "contact_angle = \"-5 deg\"",
                  "bearing.contact_angle", 9, "\"-5 deg\"", "out of range", "[0 deg, 90 deg)"},
-        RuleCase{"negative_clearance", kBall + "diametral_clearance = \"-5 um\"",
-                 "bearing.diametral_clearance", 9, "\"-5 um\"", "cannot be negative", ">= 0"},
+        // A deep-groove bearing may have P_d < 0 (radial interference, issue 15), not beyond
+        // −2A (A = 0.318 mm here).
+        RuleCase{"interference_crushes_balls", kBall + "diametral_clearance = \"-1 mm\"",
+                 "bearing.diametral_clearance", 9, "\"-1 mm\"", "would crush the balls",
+                 "-P_d < 2"},
         RuleCase{"clearance_beyond_grooves", kBall + "diametral_clearance = \"1 mm\"",
                  "bearing.diametral_clearance", 9, "\"1 mm\"", "cannot touch both grooves",
                  "P_d < 2(f_i + f_o - 1)D"},
