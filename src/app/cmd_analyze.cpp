@@ -16,11 +16,13 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "raceway/analysis/fault_families.hpp"
+#include "raceway/analysis/launch_analysis.hpp"
 #include "raceway/analysis/signal_analysis.hpp"
 #include "raceway/analysis/stored_frequencies.hpp"
 #include "raceway/config/catalogue.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/io/output_path.hpp"
+#include "raceway/io/results_file.hpp"
 #include "raceway/io/signal_input.hpp"
 #include "raceway/signal/spectrum.hpp"
 #include "raceway/signal/statistics.hpp"
@@ -57,6 +59,15 @@ struct Options {
   std::string output;
   std::string from;  ///< --from: window start, time since the first sample
   std::string to;    ///< --to: window end
+  // Launch vibration (issue 14, docs/launch_vibration.md): sweep response and Miles' formula.
+  bool sweep_response = false;
+  std::string input_signal;  ///< --input: the sweep's input channel (default: the base's)
+  double cycles = 16.0;
+  double points_per_octave = 48.0;
+  double jump_ratio = 2.0;
+  bool miles = false;
+  std::string natural_frequency;
+  double q = 0.0;
 };
 
 // The samples of [--from, --to] (time since the record's first sample, both ends included), or
@@ -285,7 +296,220 @@ void print_statistics(const Options& o, const signal::SignalStatistics& s, doubl
   row("beyond 3 sigma", 100.0 * s.share_beyond_3_sigma, "% (0.27 % for Gaussian)");
 }
 
+// ---- Launch vibration: --sweep-response and --stats --miles (issue 14) ----
+
+// --from / --to as times [s] (absent: nullopt), for the analyses that keep the record's clock.
+std::pair<double, double> window_times(const Options& o) {
+  const double from =
+      o.from.empty() ? 0.0 : parse_option_quantity(o.from, units::Dimension::time, "--from");
+  const double to =
+      o.to.empty() ? -1.0 : parse_option_quantity(o.to, units::Dimension::time, "--to");
+  if (!(from >= 0.0)) {
+    throw InputError(command_line, "--from", "\"" + o.from + "\"", "negative", "--from >= 0");
+  }
+  if (!o.to.empty() && !(to > from)) {
+    throw InputError(command_line, "--to", "\"" + o.to + "\"", "not after --from", "--to > --from");
+  }
+  return {from, to};
+}
+
+// The samples of a results channel, InputError naming the option and the channels otherwise.
+const std::vector<double>& results_channel(const io::ResultsData& data, const std::string& name,
+                                           const char* option) {
+  for (std::size_t c = 0; c < data.channels.size(); ++c) {
+    if (data.channels[c].name == name) return data.values[c];
+  }
+  std::string names;
+  for (const auto& c : data.channels) names += (names.empty() ? "" : ", ") + c.name;
+  throw InputError({data.path, 0}, option, name, "no such channel in the file", names);
+}
+
+std::string channel_unit(const io::ResultsData& data, const std::string& name) {
+  for (const auto& c : data.channels) {
+    if (c.name == name) return c.unit;
+  }
+  return "";
+}
+
+// --sweep-response: response and transmissibility against the sweep's frequency.
+void run_sweep_response(const Options& o) {
+  const io::ResultsData data = io::read_results(o.file);
+  const analysis::RunSweep sweep = analysis::run_sweep(data);
+  const std::string input_name = o.input_signal.empty() ? sweep.input_channel : o.input_signal;
+  const auto& response = results_channel(data, o.signal_name, "--signal");
+  const auto& input = results_channel(data, input_name, "--input");
+  if (data.time.size() < 2) {
+    throw InputError({o.file, 0}, "time", "", "fewer than 2 samples", "a longer run");
+  }
+  const double fs =
+      static_cast<double>(data.time.size() - 1) / (data.time.back() - data.time.front());
+  const auto [from, to] = window_times(o);
+  signal::SweepResponseOptions options{.cycles = o.cycles,
+                                       .points_per_octave = o.points_per_octave,
+                                       .jump_ratio = o.jump_ratio,
+                                       // The response settles after the start window.
+                                       .start_time = std::max(from, sweep.fade_in),
+                                       .end_time = to};
+  signal::SweepResponse result;
+  try {
+    result = signal::sweep_response(response, input, fs, sweep.law, options);
+  } catch (const std::invalid_argument& error) {
+    throw InputError({o.file, 0}, "--signal", o.signal_name, error.what(),
+                     fmt::format("a run covering at least {} cycles of the sweep after its "
+                                 "{:.3g} s start window",
+                                 2.0 * o.cycles, sweep.fade_in));
+  }
+  const std::string unit = channel_unit(data, o.signal_name);
+  const std::string input_unit = channel_unit(data, input_name);
+  if (!o.output.empty()) {
+    auto out = open_output(o.output);
+    out << "time [s],frequency [Hz],response [" << unit << "],input [" << input_unit
+        << "],transmissibility [1],phase [rad],peak [" << unit << "]\n";
+    for (const auto& p : result.points) {
+      out << fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", p.time,
+                         p.frequency, p.response, p.input, p.transmissibility, p.phase, p.peak);
+    }
+    if (!out) throw InputError(command_line, "-o", "\"" + o.output + "\"", "write failed");
+  }
+  if (o.json) {
+    nlohmann::json j = {{"file", o.file},
+                        {"signal", o.signal_name},
+                        {"input", input_name},
+                        {"unit", unit},
+                        {"input_unit", input_unit},
+                        {"analysis", "sweep_response"},
+                        {"sweep", result.up ? "up" : "down"},
+                        {"start_frequency", sweep.law.start_hz},
+                        {"stop_frequency", sweep.law.stop_hz},
+                        {"octaves_per_minute", sweep.law.octaves_per_minute},
+                        {"cycles", o.cycles}};
+    std::vector<double> f, t, r, x, h, phase, peak;
+    for (const auto& p : result.points) {
+      t.push_back(p.time);
+      f.push_back(p.frequency);
+      r.push_back(p.response);
+      x.push_back(p.input);
+      h.push_back(p.transmissibility);
+      phase.push_back(p.phase);
+      peak.push_back(p.peak);
+    }
+    j["time"] = t;
+    j["frequency"] = f;
+    j["response"] = r;
+    j["input_amplitude"] = x;
+    j["transmissibility"] = h;
+    j["phase"] = phase;
+    j["peak"] = peak;
+    j["resonances"] = nlohmann::json::array();
+    for (const auto& s : result.resonances) {
+      j["resonances"].push_back({{"frequency", s.frequency},
+                                 {"peak", s.peak},
+                                 {"q", s.q},
+                                 {"response", s.response},
+                                 {"lower_half_power", s.lower_half_power},
+                                 {"upper_half_power", s.upper_half_power}});
+    }
+    j["jumps"] = nlohmann::json::array();
+    for (const auto& s : result.jumps) {
+      j["jumps"].push_back(
+          {{"frequency", s.frequency}, {"from", s.from}, {"to", s.to}, {"drop", s.drop}});
+    }
+    print_json(j);
+    return;
+  }
+  fmt::print(
+      "{} / {} over {}: {} sweep {:.6g} -> {:.6g} Hz at {:.6g} octave/min, {} points "
+      "(tracking filter over {:.3g} cycles)\n",
+      o.file, o.signal_name, input_name, result.up ? "up" : "down", sweep.law.start_hz,
+      sweep.law.stop_hz, sweep.law.octaves_per_minute, result.points.size(), o.cycles);
+  fmt::print("{:>14} {:>12} {:>12} {:>16}\n", "frequency [Hz]", "peak |H|", "Q", "half-power [Hz]");
+  for (const auto& s : result.resonances) {
+    fmt::print("{:>14.6g} {:>12.5g} {:>12.4g} {:>8.6g}-{:<8.6g}\n", s.frequency, s.peak, s.q,
+               s.lower_half_power, s.upper_half_power);
+  }
+  if (result.resonances.empty()) fmt::print("no resonance with both half-power points\n");
+  for (const auto& s : result.jumps) {
+    fmt::print("jump {} at {:.6g} Hz: {:.5g} -> {:.5g} {}\n", s.drop ? "down" : "up", s.frequency,
+               s.from, s.to, unit);
+  }
+}
+
+// --stats --miles: Miles' sigma of the run's SDOF reference beside the sample statistics.
+void print_miles(const Options& o, const io::SampledSignal& input,
+                 const signal::SignalStatistics& s, nlohmann::json* j) {
+  const io::ResultsData data = io::read_results(o.file);
+  std::optional<double> f_n;
+  std::optional<double> q;
+  if (!o.natural_frequency.empty()) {
+    f_n = parse_option_quantity(o.natural_frequency, units::Dimension::frequency,
+                                "--natural-frequency");
+    if (!(*f_n > 0.0)) {
+      throw InputError(command_line, "--natural-frequency", o.natural_frequency, "not positive",
+                       "a natural frequency > 0, e.g. \"777 Hz\"");
+    }
+  }
+  if (o.q != 0.0) {
+    if (!(o.q > 0.0)) {
+      throw InputError(command_line, "--q", fmt::format("{}", o.q), "not positive",
+                       "a quality factor > 0, e.g. 20");
+    }
+    q = o.q;
+  }
+  const analysis::MilesReference m = analysis::miles_reference(data, f_n, q);
+  // Miles' σ in the signal's unit: acceleration as is; a displacement relative to the base
+  // σ_a/ω_n² (the SDOF's spring deflection); a force m·σ_a (the inertial load of the dominant
+  // body: the paper's "dummy mass load"; for one bearing of a pair it is the pair's total).
+  double sigma = 0.0;
+  std::string basis;
+  if (input.unit == "m/s^2") {
+    sigma = m.rms_acceleration;
+    basis = "acceleration";
+  } else if (input.unit == "m") {
+    const double omega = 2.0 * units::pi * m.natural_frequency;
+    sigma = m.rms_acceleration / (omega * omega);
+    basis = "displacement sigma_a / omega_n^2";
+  } else if (input.unit == "N") {
+    sigma = m.mode_mass * m.rms_acceleration;
+    basis = fmt::format("force m sigma_a, m = {:.4g} kg of {}", m.mode_mass,
+                        m.mode_dof.substr(0, m.mode_dof.find('.')));
+  } else {
+    throw InputError(command_line, "--miles", o.signal_name,
+                     fmt::format("Miles' sigma is defined for acceleration, relative "
+                                 "displacement or force; this signal is in \"{}\"",
+                                 input.unit),
+                     "a signal in m/s^2, m or N");
+  }
+  std::size_t beyond = 0;
+  for (double x : input.values) beyond += std::abs(x - s.mean) > 3.0 * sigma ? 1 : 0;
+  const double share = static_cast<double>(beyond) / static_cast<double>(input.values.size());
+  if (j != nullptr) {
+    (*j)["miles"] = {{"natural_frequency", m.natural_frequency},
+                     {"q", m.q},
+                     {"mode_dof", m.mode_dof},
+                     {"input_psd", m.input_psd},
+                     {"input_rms", m.input_rms},
+                     {"rms_acceleration", m.rms_acceleration},
+                     {"sigma", sigma},
+                     {"basis", basis},
+                     {"share_beyond_3_sigma", share},
+                     {"three_sigma", 3.0 * sigma}};
+    return;
+  }
+  const double g = units::standard_gravity;
+  fmt::print("Miles: f_n {:.6g} Hz, Q {:.4g}{}, input {:.4g} g^2/Hz at f_n ({:.4g} grms)\n",
+             m.natural_frequency, m.q, m.mode_dof.empty() ? "" : " (" + m.mode_dof + " mode)",
+             m.input_psd / (g * g), m.input_rms / g);
+  fmt::print("{:<22} {:>14.6g} {} ({})\n", "Miles sigma", sigma, input.unit, basis);
+  fmt::print("{:<22} {:>14.6g} {}\n", "3 x Miles sigma", 3.0 * sigma, input.unit);
+  fmt::print("{:<22} {:>14.6g} {}\n", "beyond 3 Miles sigma", 100.0 * share,
+             "% (0.27 % if the response were Miles' Gaussian)");
+}
+
 void run(const Options& o) {
+  if (o.sweep_response) {
+    run_sweep_response(o);
+    return;
+  }
   // Input.
   std::optional<double> rate;
   if (!o.sample_rate.empty()) {
@@ -346,8 +570,10 @@ void run(const Options& o) {
     }
     if (!o.json) {
       print_statistics(o, s, fs, unit);
+      if (o.miles) print_miles(o, input, s, nullptr);
       return;
     }
+    if (o.miles) print_miles(o, input, s, &j);
     // The JSON of every analysis has its `peaks` (issue 6): here those of the amplitude
     // spectrum, next to the statistics and the histogram.
     j["statistics"] = analysis::statistics_json(s);
@@ -541,6 +767,28 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_flag("--squared", o.squared, "Spectrum of the squared envelope");
   cmd->add_flag("--json", o.json, "Print JSON (frequencies in Hz)");
   cmd->add_option("-o,--output", o.output, "Write the spectrum (or histogram) as CSV");
+  // Launch vibration (issue 14, docs/launch_vibration.md).
+  auto* sweep = cmd->add_flag("--sweep-response", o.sweep_response,
+                              "Response and transmissibility vs the sweep's frequency (tracking "
+                              "filter), resonances with Q, jumps; a sweep run's results file");
+  cmd->add_option("--input", o.input_signal,
+                  "Input channel for --sweep-response (default: the base's acceleration)");
+  cmd->add_option("--cycles", o.cycles, "Tracking-filter window in periods (default 16)")
+      ->check(CLI::Range(2.0, 1e6));
+  cmd->add_option("--points-per-octave", o.points_per_octave,
+                  "Sweep-response points per octave (default 48)")
+      ->check(CLI::Range(1.0, 10000.0));
+  cmd->add_option("--jump-ratio", o.jump_ratio,
+                  "Amplitude ratio over one window that counts as a jump (default 2)")
+      ->check(CLI::Range(1.01, 1e6));
+  auto* miles = cmd->add_flag("--miles", o.miles,
+                              "With --stats: Miles' sigma of the run's first mode and the share "
+                              "beyond 3 Miles sigma (random runs)");
+  cmd->add_option("--natural-frequency", o.natural_frequency,
+                  "f_n for --miles, e.g. \"777 Hz\" (default: the run's first mode)");
+  cmd->add_option("--q", o.q, "Quality factor for --miles (default: the run's first mode)");
+  miles->needs(stats);
+  for (auto* other : {spectrum, psd, envelope, stats, stft, orders}) sweep->excludes(other);
   spectrum->excludes(psd)->excludes(envelope)->excludes(stats)->excludes(stft);
   psd->excludes(envelope)->excludes(stats)->excludes(stft);
   envelope->excludes(stats)->excludes(stft);
