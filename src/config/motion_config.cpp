@@ -454,6 +454,17 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
                              "Hz), or sweep = \"{}\"",
                              stop, start, up ? "down" : "up"));
     }
+    // The recorded response must resolve the sweep's highest frequency (issue 14, bad input).
+    const double f_max = std::max(start, stop);
+    if (!(f_max < 0.5 * sample_rate)) {
+      table.fail(up ? "stop_frequency" : "start_frequency",
+                 fmt::format("the sweep reaches {} Hz, not below the Nyquist frequency {} Hz of "
+                             "the run's sample_rate = {} Hz",
+                             f_max, 0.5 * sample_rate, sample_rate),
+                 fmt::format("simulation.sample_rate > {} Hz (twice the sweep's highest "
+                             "frequency), or a sweep ending below {} Hz",
+                             2.0 * f_max, 0.5 * sample_rate));
+    }
     // Asymptotic v, d need ε = R ln2/(60·2π f_min) ≤ 0.01 (base_excitation.hpp).
     const double f_min = std::min(start, stop);
     const double max_rate = 0.01 * 60.0 * 2.0 * std::numbers::pi * f_min / std::numbers::ln2;

@@ -199,6 +199,22 @@ TEST(MotionConfig, SineAndSweepErrors) {
                             "octaves_per_minute = 100");
                }),
                "excitation.octaves_per_minute", 6, "at most 5.439 octave/min");
+  // A sweep beyond half the sample rate cannot be recorded (issue 14, bad input): the key of
+  // its highest end is named, with the sample rate it needs.
+  expect_error(error_of([&] {
+                 excitation(sweep +
+                                "start_frequency = 20\nstop_frequency = 12000\n"
+                                "octaves_per_minute = 2",
+                            "case.toml", kDuration, 20000.0);
+               }),
+               "excitation.stop_frequency", 5, "simulation.sample_rate > 24000 Hz");
+  expect_error(error_of([&] {
+                 excitation(sweep +
+                                "start_frequency = 10000\nstop_frequency = 20\n"
+                                "octaves_per_minute = 2",
+                            "case.toml", kDuration, 20000.0);
+               }),
+               "excitation.start_frequency", 4, "not below the Nyquist frequency 10000 Hz");
 }
 
 // ----- random --------------------------------------------------------------------------------
