@@ -371,6 +371,56 @@ def draw_curve(fig_data, args):
     return fig
 
 
+def draw_sweep_response(fig_data, args):
+    """Sweep response, log-log, every curve of fig_data["curves"] overlaid (an up and a down
+    sweep, or several levels; the ESA paper's Fig. 14): response amplitude above, the
+    transmissibility below, resonances marked with their Q and jumps with an arrow."""
+    fig, (top, bottom) = new_figure(args, rows=2, sharex=True)
+    curves = fig_data["curves"]
+    factor, unit = scale(fig_data["unit"], *[c["response"] for c in curves])
+    for curve in curves:
+        f = np.asarray(curve["frequency"])
+        style = "-" if curve.get("sweep", "up") == "up" else "--"
+        (line,) = top.loglog(f, np.asarray(curve["response"]) * factor, style, lw=1.0,
+                             label=curve.get("label", curve.get("sweep", "")))
+        bottom.loglog(f, curve["transmissibility"], style, lw=1.0, color=line.get_color())
+        for r in curve.get("resonances", []):
+            bottom.plot(r["frequency"], r["peak"], "v", color=line.get_color(), ms=5)
+            bottom.annotate(f"{r['frequency']:.4g} Hz, Q {r['q']:.3g}",
+                            (r["frequency"], r["peak"]), textcoords="offset points",
+                            xytext=(4, 4), fontsize="x-small", color=line.get_color())
+        for jump in curve.get("jumps", []):
+            top.annotate("", xy=(jump["frequency"], jump["to"] * factor),
+                         xytext=(jump["frequency"], jump["from"] * factor),
+                         arrowprops={"arrowstyle": "->", "color": line.get_color()})
+    top.set_ylabel(axis_label(f"{fig_data['signal']} amplitude", unit))
+    bottom.set_ylabel("transmissibility")
+    bottom.set_xlabel("frequency [Hz]")
+    for ax in (top, bottom):
+        ax.grid(True, which="both", alpha=0.3)
+    top.legend(loc="best", fontsize="small")
+    return fig
+
+
+def sweep_response_figure_data(analyze_json_paths, title=None):
+    """fig_data for draw_sweep_response from the outputs of
+    `raceway analyze RESULTS --sweep-response --json` (one per sweep run)."""
+    curves = []
+    first = None
+    for path in analyze_json_paths:
+        with open(path, encoding="utf-8") as f:
+            j = json.load(f)
+        first = first or j
+        curves.append({"label": j.get("label", f"{j['sweep']} sweep ({os.path.basename(path)})"),
+                       "sweep": j["sweep"], "frequency": j["frequency"],
+                       "response": j["response"], "transmissibility": j["transmissibility"],
+                       "resonances": j["resonances"], "jumps": j["jumps"]})
+    return {"id": "sweep_response", "type": "sweep_response",
+            "title": title or f"Sweep response of {first['signal']}",
+            "signal": first["signal"], "input": first["input"], "unit": first["unit"],
+            "curves": curves}
+
+
 DRAW = {
     "time": draw_time,
     "spectrum": draw_spectrum,
@@ -380,6 +430,7 @@ DRAW = {
     "loads": draw_loads,
     "histogram": draw_histogram,
     "curve": draw_curve,
+    "sweep_response": draw_sweep_response,
 }
 
 

@@ -11,11 +11,14 @@
 
 #include "raceway/analysis/diagnosis.hpp"
 #include "raceway/analysis/fault_families.hpp"
+#include "raceway/analysis/launch_analysis.hpp"
 #include "raceway/core/error.hpp"
+#include "raceway/core/units.hpp"
 #include "raceway/kinematics/frequencies.hpp"
 #include "raceway/signal/envelope.hpp"
 #include "raceway/signal/spectrum.hpp"
 #include "raceway/signal/statistics.hpp"
+#include "raceway/signal/sweep_response.hpp"
 
 namespace raceway::analysis {
 namespace {
@@ -616,6 +619,60 @@ void window_results(io::ResultsData& data, const ReportDataOptions& options) {
   for (auto& values : data.values) cut(values);
 }
 
+std::optional<json> sweep_response_figure(const ReportRecord& record) {
+  const io::ResultsData& data = record.data;
+  // The run's `excitation` attribute describes it ("sweep up 20–2000 Hz at …"): only sweep
+  // runs get this figure, without reading their configuration otherwise.
+  const auto excitation = data.text_attributes.find("excitation");
+  if (excitation == data.text_attributes.end() || !excitation->second.starts_with("sweep") ||
+      record.samples < 2) {
+    return std::nullopt;
+  }
+  const RunSweep sweep = run_sweep(data);
+  const std::vector<double>* input = nullptr;
+  for (std::size_t c = 0; c < data.channels.size(); ++c) {
+    if (data.channels[c].name == sweep.input_channel) input = &data.values[c];
+  }
+  if (input == nullptr) return std::nullopt;
+  signal::SweepResponse r;
+  try {
+    r = signal::sweep_response(
+        std::span<const double>(record.signal.data(), record.samples),
+        std::span<const double>(input->data(), record.samples), record.sample_rate, sweep.law,
+        {.start_time = sweep.fade_in, .first_sample_time = data.time.front()});
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;  // too short a record for one window: no figure
+  }
+  json curve = {{"label", fmt::format("{} sweep, {:.4g} g", r.up ? "up" : "down",
+                                      sweep.amplitude / units::standard_gravity)},
+                {"sweep", r.up ? "up" : "down"}};
+  std::vector<double> f, response, h;
+  for (const auto& p : r.points) {
+    f.push_back(p.frequency);
+    response.push_back(p.response);
+    h.push_back(p.transmissibility);
+  }
+  curve["frequency"] = f;
+  curve["response"] = response;
+  curve["transmissibility"] = h;
+  curve["resonances"] = json::array();
+  for (const auto& s : r.resonances) {
+    curve["resonances"].push_back({{"frequency", s.frequency}, {"peak", s.peak}, {"q", s.q}});
+  }
+  curve["jumps"] = json::array();
+  for (const auto& s : r.jumps) {
+    curve["jumps"].push_back({{"frequency", s.frequency}, {"from", s.from}, {"to", s.to}});
+  }
+  const io::Channel& channel = data.channels[record.signal_channel];
+  return json{{"id", "sweep_response"},
+              {"type", "sweep_response"},
+              {"title", "Sweep response of " + channel.name + " (tracking filter)"},
+              {"signal", channel.name},
+              {"input", sweep.input_channel},
+              {"unit", channel.unit},
+              {"curves", json::array({curve})}};
+}
+
 json results_report_data(const std::string& path, const ReportDataOptions& options) {
   io::ResultsData data = io::read_results(path);
   window_results(data, options);
@@ -629,6 +686,7 @@ json results_report_data(const std::string& path, const ReportDataOptions& optio
     if (figure) figures.push_back(std::move(*figure));
   }
   figures.push_back(histogram_figure(record));
+  if (auto figure = sweep_response_figure(record)) figures.push_back(std::move(*figure));
   const auto config_path = data.text_attributes.find("config_path");
   return {
       {"kind", "run"},

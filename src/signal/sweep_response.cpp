@@ -134,8 +134,9 @@ SweepResponse sweep_response(std::span<const double> response, std::span<const d
   }
   SweepResponse out;
   out.up = law.stop_hz > law.start_hz;
-  const double record_end = static_cast<double>(response.size() - 1) / sample_rate;
-  const double t_begin = std::max(0.0, options.start_time);
+  const double t0 = options.first_sample_time;
+  const double record_end = t0 + static_cast<double>(response.size() - 1) / sample_rate;
+  const double t_begin = std::max({0.0, t0, options.start_time});
   double t_end = std::min(record_end, law.duration());
   if (options.end_time >= 0.0) t_end = std::min(t_end, options.end_time);
 
@@ -149,15 +150,15 @@ SweepResponse sweep_response(std::span<const double> response, std::span<const d
     const double tc = law.time_at(f);
     const double half = 0.5 * options.cycles / f;
     if (tc - half < t_begin || tc + half > t_end) continue;
-    const auto first = static_cast<std::size_t>(std::ceil((tc - half) * sample_rate));
-    const auto last = std::min(response.size() - 1,
-                               static_cast<std::size_t>(std::floor((tc + half) * sample_rate)));
+    const auto first = static_cast<std::size_t>(std::ceil((tc - half - t0) * sample_rate));
+    const auto last = std::min(
+        response.size() - 1, static_cast<std::size_t>(std::floor((tc + half - t0) * sample_rate)));
     std::complex<double> y{0.0, 0.0};
     std::complex<double> x{0.0, 0.0};
     double weight = 0.0;
     double peak = 0.0;
     for (std::size_t i = first; i <= last; ++i) {
-      const double t = static_cast<double>(i) / sample_rate;
+      const double t = t0 + static_cast<double>(i) / sample_rate;
       const double w = 0.5 * (1.0 + std::cos(std::numbers::pi * (t - tc) / half));
       const std::complex<double> rotor = std::polar(w, -law.phase(t));
       y += response[i] * rotor;

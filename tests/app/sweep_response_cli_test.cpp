@@ -6,9 +6,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include "cli_runner.hpp"
+#include "raceway/analysis/report_data.hpp"
+#include "raceway/io/results_file.hpp"
 
 namespace raceway::test {
 namespace {
@@ -111,6 +114,64 @@ TEST_F(SweepResponseCli, LinearSdofAgainstClosedForm) {
     EXPECT_GT(checked, 30);
     EXPECT_TRUE(j["jumps"].empty()) << j["jumps"].dump();
   }
+}
+
+TEST_F(SweepResponseCli, ReportFigureOfASweepRun) {
+  const fs::path c = dir_ / "report.toml";
+  std::ofstream(c) << sdof_sweep_case(true, 12.0);
+  const std::string h5 = (dir_ / "report.h5").string();
+  ASSERT_EQ(run_cli("run '" + c.string() + "' -o '" + h5 + "' --quiet").exit_code, 0);
+  // The figure's data (what `raceway report` draws; the drawing itself is tested by ReportCli).
+  const io::ResultsData data = io::read_results(h5);
+  analysis::ReportDataOptions options;
+  options.signal = "mass.acceleration.z";
+  const auto record = analysis::report_record(data, options);
+  const auto figure = analysis::sweep_response_figure(record);
+  ASSERT_TRUE(figure.has_value());
+  EXPECT_EQ((*figure)["type"], "sweep_response");
+  EXPECT_EQ((*figure)["input"], "table.acceleration.z");
+  const auto& curve = (*figure)["curves"][0];
+  EXPECT_EQ(curve["sweep"], "up");
+  ASSERT_EQ(curve["resonances"].size(), 1u);
+  // 12 oct/min: the peak lags upward by ~1 % (η = 0.14).
+  EXPECT_NEAR(curve["resonances"][0]["frequency"].get<double>(), 99.752, 0.015 * 99.752);
+}
+
+TEST_F(SweepResponseCli, MilesSigmaFromTheRunsFirstMode) {
+  // The SDOF under flat random 0.01 g²/Hz over 20–400 Hz: the defaults are the run's mode
+  // (f_n = 100 Hz, Q = 10) and Miles' σ = √(π/2 · 100 · 10 · 0.01) g = 3.963 g.
+  std::string text = sdof_sweep_case(true, 6.0);
+  text = text.substr(0, text.find("[excitation]")) +
+         "[excitation]\ntype = \"random\"\ndirection = \"z\"\npsd_frequency = [20, 400]\n"
+         "psd = [\"0.01 g^2/Hz\", \"0.01 g^2/Hz\"]\n";
+  const fs::path c = dir_ / "random.toml";
+  std::ofstream(c) << text;
+  const std::string h5 = (dir_ / "random.h5").string();
+  ASSERT_EQ(run_cli("run '" + c.string() + "' -o '" + h5 + "' --duration 20 --quiet").exit_code, 0);
+  const auto j =
+      json_of(run_cli("analyze '" + h5 + "' --signal mass.acceleration.z --stats --miles --json"));
+  ASSERT_TRUE(j.contains("miles"));
+  const auto& m = j["miles"];
+  const double g = 9.80665;
+  EXPECT_NEAR(m["natural_frequency"].get<double>(), 100.0, 1e-4 * 100.0);
+  EXPECT_NEAR(m["q"].get<double>(), 10.0, 1e-4 * 10.0);
+  EXPECT_EQ(m["mode_dof"], "mass.z");
+  const double miles = std::sqrt(std::numbers::pi / 2.0 * 100.0 * 10.0 * 0.01) * g;
+  EXPECT_NEAR(m["sigma"].get<double>(), miles, 1e-4 * miles);
+  // The sample σ of 20 s: Miles' value within the record's statistical error (bandwidth
+  // π f_n/(2Q) = 15.7 Hz → relative standard error 1/√(2 · 15.7 Hz · 20 s) = 4 %; 3 of them).
+  EXPECT_NEAR(j["statistics"]["standard_deviation"].get<double>(), miles, 0.12 * miles);
+  // The same for a force (m·a: 1 kg) and a displacement (σ_a/ω_n²).
+  const auto force =
+      json_of(run_cli("analyze '" + h5 + "' --signal mount.force.z --stats --miles --json"));
+  EXPECT_NEAR(force["miles"]["sigma"].get<double>(), 1.0 * miles, 1e-4 * miles);
+  const auto relative = json_of(run_cli("analyze '" + h5 +
+                                        "' --signal mass.relative.z --stats --miles --json "
+                                        "--natural-frequency '50 Hz' --q 5"));
+  const double omega = 2.0 * std::numbers::pi * 50.0;
+  EXPECT_NEAR(relative["miles"]["sigma"].get<double>(),
+              std::sqrt(std::numbers::pi / 2.0 * 50.0 * 5.0 * 0.01) * g / (omega * omega),
+              1e-6 * miles / (omega * omega));
 }
 
 TEST_F(SweepResponseCli, NotASweepRunIsExit2NamingTheExcitation) {

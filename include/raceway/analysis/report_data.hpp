@@ -96,6 +96,11 @@ std::optional<nlohmann::json> orbit_figure(const ReportRecord& record);
 /// of the first bearing that recorded them; nullopt when no bearing load is recorded.
 std::optional<nlohmann::json> bearing_loads_figure(const ReportRecord& record);
 
+/// A sweep run: response and transmissibility of the signal against the sweep's frequency
+/// (signal/sweep_response.hpp; log–log, curves that python/raceway_report.py overlays);
+/// nullopt for other runs and records shorter than two filter windows.
+std::optional<nlohmann::json> sweep_response_figure(const ReportRecord& record);
+
 /// "histogram": probability density with the Gaussian of the same mean and σ, and statistics.
 nlohmann::json histogram_figure(const ReportRecord& record);
 

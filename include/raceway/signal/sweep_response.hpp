@@ -60,6 +60,7 @@ struct SweepResponseOptions {
   /// Analyse only where the window lies in [start_time, end_time] [s] (end_time < 0: the end).
   double start_time = 0.0;
   double end_time = -1.0;
+  double first_sample_time = 0.0;  ///< t of sample 0 on the sweep's clock [s] (a cut record)
 };
 
 /// One analysis point.
@@ -97,8 +98,9 @@ struct SweepResponse {
 };
 
 /// Sweep response of `response` to `input` (both dim N, uniformly sampled at sample_rate [Hz],
-/// sample i at t = i/sample_rate on the sweep's clock). Throws std::invalid_argument for
-/// mismatched or too short records, a bad law or bad options, and when no window fits.
+/// sample i at t = first_sample_time + i/sample_rate on the sweep's clock). Throws
+/// std::invalid_argument for mismatched or too short records, a bad law or bad options, and when no
+/// window fits.
 SweepResponse sweep_response(std::span<const double> response, std::span<const double> input,
                              double sample_rate, const SweepLaw& law,
                              const SweepResponseOptions& options = {});
