@@ -140,6 +140,12 @@ def write_cases():
         print(path)
 
 
+def edited(text, old, new):
+    """text with `old` replaced by `new` (exactly once: a cause changes one thing)."""
+    assert text.count(old) == 1, old
+    return text.replace(old, new)
+
+
 def run(case_text, workdir, name, duration=None):
     path = os.path.join(workdir, name + ".toml")
     with open(path, "w", encoding="utf-8") as f:
@@ -148,7 +154,7 @@ def run(case_text, workdir, name, duration=None):
     command = [RACEWAY, "run", path, "-o", out, "--quiet"]
     if duration:
         command += ["--duration", f"{duration} s"]
-    subprocess.run(command, check=True)
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
     return out
 
 
@@ -218,6 +224,85 @@ def tables(args):
             print(f"#{unit:<4}{key:<9}{ours}")
 
 
+def causes(args):
+    """Each difference from the paper, reproduced by a run (or analysis) that changes only the
+    cause named for it. Prints what changed and the Table 2 / 3 figure before and after."""
+    skip = "0.2 s"
+    d = f"{args.duration} s"
+
+    def stats(h5, *extra):
+        j = analyze_json(h5, "--signal", "shaft.acceleration.z", "--stats", "--miles", "--from",
+                         skip, *extra)
+        return j
+
+    with tempfile.TemporaryDirectory(prefix="esa_causes_") as work:
+        # 1. Statistical scatter of a finite record: the share beyond 3 sigma counts a few
+        #    dozen bursts of the narrow-band response per 10 s; only the seed changes.
+        print("1. #22, 2.2 grms: record-to-record scatter (seed only)")
+        _, base = random_case("22", 0.0025, d)
+        shares = []
+        for seed in range(1, 6):
+            h5 = run(edited(base, "seed = 1", f"seed = {seed}"), work, f"seed{seed}")
+            j = stats(h5)
+            shares.append(100 * j["miles"]["share_beyond_3_sigma"])
+            print(f"   seed {seed}: {shares[-1]:.2f} % beyond 3 Miles sigma "
+                  f"(sample sigma: {100 * j['statistics']['share_beyond_3_sigma']:.2f} %)")
+        mean = sum(shares) / len(shares)
+        spread = math.sqrt(sum((s - mean) ** 2 for s in shares) / (len(shares) - 1))
+        print(f"   mean {mean:.2f} %, standard deviation {spread:.2f} pp; paper 0.57 %")
+        # 2. The Q put into Miles' formula: the paper used Q measured at a low level; a Q
+        #    lower than the response's raises the share (Gaussian: 2 Phi(-3 sqrt(Q_M/Q))).
+        print("2. #22, 2.2 grms: Miles' Q only (same run, seed 1)")
+        h5 = run(base, work, "q")
+        q = stats(h5)["miles"]["q"]
+        for factor in (1.0, 0.93, 0.85):
+            j = stats(h5, "--q", f"{factor * q:.4g}")
+            print(f"   Miles Q = {factor * q:.3g} ({factor:.2f} x the model's): "
+                  f"{100 * j['miles']['share_beyond_3_sigma']:.2f} % beyond 3 Miles sigma")
+        # 3. Hard pair at 6.3 / 8.9 grms: our pair gaps (kurtosis > 3, heavy tails); the paper's
+        #    unit was stiffer than its 13 deg / 160 N model ("the preload magnitude might be
+        #    higher than expected"). Only the preload changes.
+        print("3. #22, 8.9 grms: bearing preload only")
+        for preload in ("160 N", "250 N", "400 N"):
+            _, text = random_case("22", 0.04, d)
+            text = text.replace('preload = "160 N"', f'preload = "{preload}"')
+            j = stats(run(text, work, "preload" + preload.split()[0]))
+            print(f"   preload {preload}: {100 * j['miles']['share_beyond_3_sigma']:.2f} % beyond "
+                  f"3 Miles sigma, kurtosis {j['statistics']['kurtosis']:.3g} "
+                  f"(paper 0.29 %, Gaussian-looking)")
+        # 4. Soft #3 at 8.9 grms: the paper names friction at the Belleville washers for its
+        #    gapping hysteresis (entry ~50 N, exit ~20 N: 2 F_c = 30 N). Only friction changes.
+        print("4. #3, 8.9 grms: preload-spring friction only")
+        for friction in (None, "15 N"):
+            _, text = random_case("3", 0.04, d)
+            if friction:
+                text = edited(text, 'preload = "20 N"',
+                              f'preload = "20 N"\nfriction_force = "{friction}"\n'
+                              f'friction_law = "dahl"\nfriction_stiffness = "15 N/um"')
+            j = stats(run(text, work, "friction" + (friction or "0").split()[0]))
+            print(f"   friction {friction or 'none'}: {100 * j['miles']['share_beyond_3_sigma']:.2f} "
+                  f"% beyond 3 Miles sigma, skewness {j['statistics']['skewness']:.3g} "
+                  f"(paper 5.51 %)")
+        # 5. Soft #3 at 8.9 grms: the snubber (gap assumed 100 um; the paper gives none).
+        print("5. #3, 8.9 grms: snubber gap only")
+        for gap in ("100 um", "60 um", "30 um", "150 um"):
+            _, text = random_case("3", 0.04, d)
+            text = edited(text, 'gap = "100 um"', f'gap = "{gap}"')
+            j = stats(run(text, work, "gap" + gap.split()[0]))
+            print(f"   gap {gap}: {100 * j['miles']['share_beyond_3_sigma']:.2f} % beyond 3 Miles "
+                  f"sigma, kurtosis {j['statistics']['kurtosis']:.3g} (paper 5.51 %)")
+            if gap == "100 um":
+                h5_gap100 = run(text, work, "gap100q")
+        # 6. Soft #3 at 8.9 grms: the Q in Miles' formula (the paper's low-level Q of unit #3).
+        print("6. #3, 8.9 grms: Miles' Q only (same run)")
+        q = stats(h5_gap100)["miles"]["q"]
+        for factor in (1.0, 0.8, 0.6):
+            j = stats(h5_gap100, "--q", f"{factor * q:.4g}")
+            print(f"   Miles Q = {factor * q:.3g} ({factor:.2f} x the model's): "
+                  f"{100 * j['miles']['share_beyond_3_sigma']:.2f} % beyond 3 Miles sigma "
+                  f"(paper 5.51 %)")
+
+
 def sweeps(args):
     figure_data = []
     with tempfile.TemporaryDirectory(prefix="esa_sweeps_") as work:
@@ -259,6 +344,7 @@ def main(argv):
     parser.add_argument("--write-cases", action="store_true")
     parser.add_argument("--tables", action="store_true")
     parser.add_argument("--sweeps", action="store_true")
+    parser.add_argument("--causes", action="store_true")
     parser.add_argument("--duration", type=float, default=10.0, help="random runs [s]")
     parser.add_argument("--band", type=float, nargs=2, default=[20.0, 2000.0],
                         help="sweep band [Hz] (the paper's: 20 2000)")
@@ -266,14 +352,16 @@ def main(argv):
     parser.add_argument("--units", nargs="+", default=list(UNITS), choices=list(UNITS))
     parser.add_argument("--output", default="esa_sweeps", help="sweep JSON and figures")
     args = parser.parse_args(argv)
-    if not (args.write_cases or args.tables or args.sweeps):
-        parser.error("choose --write-cases, --tables or --sweeps")
+    if not (args.write_cases or args.tables or args.sweeps or args.causes):
+        parser.error("choose --write-cases, --tables, --sweeps or --causes")
     if args.write_cases:
         write_cases()
     if args.tables:
         tables(args)
     if args.sweeps:
         sweeps(args)
+    if args.causes:
+        causes(args)
     return 0
 
 
