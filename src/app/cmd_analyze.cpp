@@ -288,6 +288,8 @@ void print_statistics(const Options& o, const signal::SignalStatistics& s, doubl
   row("mean", s.mean, unit);
   row("rms", s.rms, unit);
   row("standard deviation", s.standard_deviation, unit);
+  row("minimum", s.minimum, unit);
+  row("maximum", s.maximum, unit);
   row("peak", s.peak, unit);
   row("peak-to-peak", s.peak_to_peak, unit);
   row("crest factor", s.crest_factor, "");
