@@ -91,7 +91,10 @@ std::vector<Resonance> find_resonances(const std::vector<SweepPoint>& unordered)
     const double a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / denominator;
     const double b =
         (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / denominator;
-    if (a < 0.0) {
+    // Only on a smooth top (both neighbours above half power): next to a jump the parabola
+    // would extrapolate over the cliff.
+    const bool smooth = p[k - 1].transmissibility > half && p[k + 1].transmissibility > half;
+    if (a < 0.0 && smooth) {
       const double xv = std::clamp(-b / (2.0 * a), x0, x2);
       r.frequency = std::exp(xv);
       r.peak = std::exp(y1 + a * (xv - x1) * (xv - x1) + (2.0 * a * x1 + b) * (xv - x1));

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -82,6 +83,27 @@ TEST(SweepResponse, AbruptDropIsOneJumpAtItsFrequency) {
   EXPECT_NEAR(r.jumps[0].frequency, 200.0, 200.0 * 0.03);
   EXPECT_NEAR(r.jumps[0].from, 8.0, 0.1);
   EXPECT_NEAR(r.jumps[0].to, 1.0, 0.1);
+}
+
+TEST(SweepResponse, ResonanceEndingInAJumpIsNotExtrapolated) {
+  // A hardening resonance on an up sweep: the Lorentzian branch rises to 20 and falls off to 2
+  // at 210 Hz. The peak is the largest point, not a parabola over the cliff.
+  const SweepLaw law{.start_hz = 100.0, .stop_hz = 400.0, .octaves_per_minute = 6.0};
+  const auto amplitude = [](double f) {
+    if (f >= 210.0) return 2.0;
+    const double x = 2.0 * 10.0 * (f / 210.0 - 1.0);
+    return 20.0 / std::sqrt(1.0 + x * x);
+  };
+  const auto pair = sweep_pair(law, amplitude, 0.0, 0.0);
+  const SweepResponse r = sweep_response(pair.response, pair.input, kSweepFs, law);
+  ASSERT_EQ(r.resonances.size(), 1u);
+  double largest = 0.0;
+  for (const auto& p : r.points) largest = std::max(largest, p.transmissibility);
+  EXPECT_LE(r.resonances[0].peak, largest * (1.0 + 1e-12));
+  EXPECT_GT(r.resonances[0].peak, 0.9 * 20.0);
+  ASSERT_EQ(r.jumps.size(), 1u);
+  EXPECT_TRUE(r.jumps[0].drop);
+  EXPECT_NEAR(r.jumps[0].frequency, 210.0, 210.0 * 0.03);
 }
 
 TEST(SweepResponse, BadArgumentsAreRejected) {
