@@ -35,6 +35,11 @@ gtest_discover_tests(raceway_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # The one-way house of DESIGN.md §1/§6 (layers include only lower ones; toml++ only in config/).
 find_program(RACEWAY_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(RACEWAY_PYTHON3)
+  # The ESA campaign's case files (examples/esa/) match their templates and read.
+  add_test(NAME Examples.EsaCampaignCasesUpToDate
+           COMMAND ${RACEWAY_PYTHON3} ${PROJECT_SOURCE_DIR}/examples/esa/esa_campaign.py --check-cases)
+  set_tests_properties(Examples.EsaCampaignCasesUpToDate PROPERTIES
+                       ENVIRONMENT "RACEWAY=$<TARGET_FILE:raceway_cli>")
   add_test(NAME Layering.OneWayHouse
            COMMAND ${RACEWAY_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_layering.py ${PROJECT_SOURCE_DIR})
 endif()

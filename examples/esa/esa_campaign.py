@@ -140,6 +140,30 @@ def write_cases():
         print(path)
 
 
+def check_cases():
+    """The shipped case files are what --write-cases writes from the current templates, and
+    one random and one sweep case per unit reads (`raceway run --duration 1 ms`; the others
+    differ from it in the [excitation] values only). Exit 1 naming a stale or broken one."""
+    tried = set()
+    with tempfile.TemporaryDirectory(prefix="esa_check_") as work:
+        for unit, (what, text) in all_cases():
+            path = os.path.join(HERE, case_name(unit, what) + ".toml")
+            with open(path, encoding="utf-8") as f:
+                if f.read() != text:
+                    print(f"{path}: differs from its template; run --write-cases", file=sys.stderr)
+                    return 1
+            if (unit, what.split()[0]) in tried:
+                continue
+            tried.add((unit, what.split()[0]))
+            done = subprocess.run([RACEWAY, "run", path, "-o", os.path.join(work, "c.h5"),
+                                   "--duration", "1 ms", "--quiet"], capture_output=True, text=True)
+            if done.returncode != 0:
+                print(f"{path}: {done.stderr}", file=sys.stderr)
+                return 1
+    print(f"{sum(1 for _ in all_cases())} case files up to date and readable")
+    return 0
+
+
 def edited(text, old, new):
     """text with `old` replaced by `new` (exactly once: a cause changes one thing)."""
     assert text.count(old) == 1, old
@@ -204,7 +228,8 @@ def tables(args):
                                     100 * m["share_beyond_3_sigma"], j["statistics"]))
                 p3, peak = pressure_at_load(h5, 1.55 * m["three_sigma"])
                 rows3[unit].append((p3 / 1e6, peak / 1e6))
-                print(f"#{unit} {psd:g} g^2/Hz: sigma {j['statistics']['standard_deviation'] / G:.3g} g, "
+                sigma = j["statistics"]["standard_deviation"] / G
+                print(f"#{unit} {psd:g} g^2/Hz: sigma {sigma:.3g} g, "
                       f"Miles {m['sigma'] / G:.3g} g (f_n {m['natural_frequency']:.1f} Hz, "
                       f"Q {m['q']:.3g}), kurtosis {j['statistics']['kurtosis']:.3g}",
                       file=sys.stderr)
@@ -280,7 +305,8 @@ def causes(args):
                               f'preload = "20 N"\nfriction_force = "{friction}"\n'
                               f'friction_law = "dahl"\nfriction_stiffness = "15 N/um"')
             j = stats(run(text, work, "friction" + (friction or "0").split()[0]))
-            print(f"   friction {friction or 'none'}: {100 * j['miles']['share_beyond_3_sigma']:.2f} "
+            share = 100 * j["miles"]["share_beyond_3_sigma"]
+            print(f"   friction {friction or 'none'}: {share:.2f} "
                   f"% beyond 3 Miles sigma, skewness {j['statistics']['skewness']:.3g} "
                   f"(paper 5.51 %)")
         # 5. Soft #3 at 8.9 grms: the snubber (gap assumed 100 um; the paper gives none).
@@ -315,7 +341,8 @@ def sweeps(args):
                     j["label"] = f"#{unit} {a:g} g {'up' if up else 'down'}"
                     res = ", ".join(f"{r['frequency']:.1f} Hz |H| {r['peak']:.3g} Q {r['q']:.3g}"
                                     for r in j["resonances"])
-                    jumps = ", ".join(f"{x['frequency']:.1f} Hz {x['from'] / G:.3g}->{x['to'] / G:.3g} g"
+                    jumps = ", ".join(f"{x['frequency']:.1f} Hz "
+                                      f"{x['from'] / G:.3g}->{x['to'] / G:.3g} g"
                                       for x in j["jumps"])
                     print(f"{j['label']:<18} resonances: {res or '-'}; jumps: {jumps or '-'}")
                     path = os.path.join(args.output, case_name(unit, what) + ".json")
@@ -345,6 +372,7 @@ def main(argv):
     parser.add_argument("--tables", action="store_true")
     parser.add_argument("--sweeps", action="store_true")
     parser.add_argument("--causes", action="store_true")
+    parser.add_argument("--check-cases", action="store_true")
     parser.add_argument("--duration", type=float, default=10.0, help="random runs [s]")
     parser.add_argument("--band", type=float, nargs=2, default=[20.0, 2000.0],
                         help="sweep band [Hz] (the paper's: 20 2000)")
@@ -352,6 +380,8 @@ def main(argv):
     parser.add_argument("--units", nargs="+", default=list(UNITS), choices=list(UNITS))
     parser.add_argument("--output", default="esa_sweeps", help="sweep JSON and figures")
     args = parser.parse_args(argv)
+    if args.check_cases:
+        return check_cases()
     if not (args.write_cases or args.tables or args.sweeps or args.causes):
         parser.error("choose --write-cases, --tables, --sweeps or --causes")
     if args.write_cases:
