@@ -22,6 +22,7 @@ packages=(
   ninja-build           # build tool: scripts/test.sh builds with Ninja when present
   python3-matplotlib    # `raceway report` figures (drawn by /usr/bin/python3)
   python3-h5py          # reading results files from Python (docs/results.md)
+  clang libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh, -DRACEWAY_FUZZ=ON)
 )
 
 missing=()

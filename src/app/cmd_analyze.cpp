@@ -140,6 +140,21 @@ std::vector<double> order_speed(const Options& o, const io::SampledSignal& input
       throw InputError({o.file, 0}, "--speed-signal", o.speed_signal, "the file gives no unit",
                        "--speed-unit, e.g. rpm, rad/s or Hz (rev/s)");
     }
+    // The unit came from the file unless --speed-unit was given: blame what set it (finding 20:
+    // a length signal was reported as a bad --speed-unit the user never gave).
+    const auto is_speed_unit = [](const std::string& symbol) {
+      for (const units::Unit& u : units::known_units()) {
+        if (u.symbol == symbol && u.dimension == units::Dimension::angular_speed) return true;
+      }
+      return false;
+    };
+    if (o.speed_unit.empty() && !is_speed_unit(unit)) {
+      throw InputError(
+          {o.file, 0}, "--speed-signal", o.speed_signal,
+          fmt::format("the signal's unit '{}' is not a speed: not a shaft speed", unit),
+          "a speed signal (rpm, rad/s, Hz), or --speed-unit if the file's unit is "
+          "wrong");
+    }
     const double to_hz =
         parse_option_quantity("1 " + unit, units::Dimension::angular_speed, "--speed-unit") /
         (2.0 * units::pi);

@@ -77,7 +77,7 @@ void add_run_command(CLI::App& app) {
                   "Then write `raceway report` figures and index.html to this directory");
   cmd->callback([] {
     // A missing matplotlib should stop the run before it starts, not after an hour.
-    if (!o.report.empty()) check_report_preconditions(o.report, {});
+    if (!o.report.empty()) check_report_preconditions(o.report, {}, "--report");
     config::CaseOverrides overrides;
     if (!o.duration.empty()) {
       overrides.duration = parse_option_quantity(o.duration, units::Dimension::time, "--duration");

@@ -161,22 +161,22 @@ fs::path normalised_target(const std::string& directory) {
   return target;
 }
 
-void check_target(const std::string& directory) {
+void check_target(const std::string& directory, const std::string& option) {
   const fs::path target = normalised_target(directory);
   const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   std::error_code ec;
   if (!fs::is_directory(parent, ec)) {
-    throw InputError(command_line, "-o", "\"" + directory + "\"",
+    throw InputError(command_line, option, "\"" + directory + "\"",
                      "the parent directory does not exist", "a path in an existing directory");
   }
   if (!fs::exists(target, ec)) return;
   if (!fs::is_directory(target, ec)) {
-    throw InputError(command_line, "-o", "\"" + directory + "\"", "exists and is not a directory",
+    throw InputError(command_line, option, "\"" + directory + "\"", "exists and is not a directory",
                      "a new directory, an empty one, or an earlier report");
   }
   // Replacing the directory deletes what was in it: only an earlier report may be replaced.
   if (!fs::is_empty(target, ec) && !fs::exists(target / "report.json", ec)) {
-    throw InputError(command_line, "-o", "\"" + directory + "\"",
+    throw InputError(command_line, option, "\"" + directory + "\"",
                      "is a non-empty directory that is not a Raceway report (no report.json)",
                      "a new directory, an empty one, or an earlier report");
   }
@@ -236,10 +236,11 @@ std::string report_interpreter() {
   return env != nullptr && *env != '\0' ? env : "/usr/bin/python3";
 }
 
-void check_report_preconditions(const std::string& directory, const ReportOptions& options) {
+void check_report_preconditions(const std::string& directory, const ReportOptions& options,
+                                const std::string& option) {
   parse_size(options.size);
   check_dpi(options.dpi);
-  check_target(directory);
+  check_target(directory, option);
   report_script();
   const std::string python = report_interpreter();
   const char* env = std::getenv("RACEWAY_PYTHON");

@@ -36,7 +36,8 @@ std::string report_interpreter();
 /// Everything a report needs that can be checked before any work: the size option, the output
 /// directory (its parent exists; DIR is absent, empty or an earlier report), the plotting script,
 /// and an interpreter that imports matplotlib. InputError naming the Debian package otherwise.
-void check_report_preconditions(const std::string& directory, const ReportOptions& options);
+void check_report_preconditions(const std::string& directory, const ReportOptions& options,
+                                const std::string& option = "-o");
 
 /// Write the report of `input` (a results file or a `raceway curve` CSV) to `directory`:
 /// completely or not at all (built in a hidden sibling directory, then swapped in by rename).

@@ -88,7 +88,10 @@ StiffnessTable build_stiffness_table(const geometry::BearingGeometry& geometry,
 // Cubic Hermite interpolation of the table at c ∈ [0, 1]; dK/dc into slope.
 inline double table_lookup(const StiffnessTable& table, double c, double& slope) {
   const int n = table.intervals;
-  const double position = std::clamp(c, 0.0, 1.0) * n;
+  // NaN-safe clamp (std::clamp passes NaN through, and int(NaN) indexed out of the table: a
+  // SIGSEGV in `static` under a 1e9 N*m moment, issue 17); NaN maps to 0, the caller's result
+  // is NaN anyway and the solver reports it.
+  const double position = (c > 0.0 ? std::min(c, 1.0) : 0.0) * n;
   const int i = std::min(static_cast<int>(position), n - 1);
   const double t = position - i;
   const double* v = table.value.data() + i;

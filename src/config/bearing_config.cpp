@@ -215,9 +215,11 @@ BearingGeometry read_bearing(TableReader& table, const Catalogue& catalogue,
   std::optional<TableReader> own_material = table.table("material");
   TableReader* material_table = own_material ? &*own_material : root_material;
   if (own_material && root_material != nullptr) {
-    root_material->fail("youngs_modulus",
-                        "both [material] and [" + table.path() + ".material] are given",
-                        "one material table");
+    // Named at the [material] table itself, not at a key it may not have (finding 20).
+    throw InputError(root_material->location(""), root_material->path(), "",
+                     "both [material] and [" + table.path() + ".material] are given",
+                     "one material table: [" + table.path() +
+                         ".material] for this bearing, or [material] for every bearing");
   }
   if (material_table != nullptr) read_material(*material_table, b.material);
   if (defects != nullptr) {

@@ -36,6 +36,16 @@ std::vector<int> read_elements(TableReader& t, const char* key, int z, bool requ
       t.fail(key, fmt::format("element {} does not exist", j),
              fmt::format("element indices 0 to {} (the bearing has {} elements)", z - 1, z));
     }
+    // A repeated index would apply the defect twice to one element (two off-sized deviations
+    // added up, a waviness drawn twice): a typo, not a model.
+    for (size_t i = 0; i < elements.size(); ++i) {
+      if (elements[i] == j) {
+        t.fail(
+            key,
+            fmt::format("element {} is listed twice (positions {} and {})", j, i, elements.size()),
+            "each element index at most once; give the sum for one element directly");
+      }
+    }
     elements.push_back(static_cast<int>(j));
   }
   return elements;
@@ -47,7 +57,22 @@ double uniform(std::mt19937_64& engine) {
   return static_cast<double>(engine() >> 11) * (1.0 / 9007199254740992.0);
 }
 
-void read_waviness(TableReader& t, int z, surface::DefectSet& set) {
+// Waviness is a small perturbation of the contact approach (thesis §4.3): amplitudes beyond 1 %
+// of the element diameter are no longer waviness (finding 19: 1 m was reported as "no static
+// equilibrium").
+void check_waviness_amplitude(TableReader& t, const char* key, double amplitude,
+                              double element_diameter) {
+  const double limit = 0.01 * element_diameter;
+  if (!(std::abs(amplitude) <= limit)) {
+    t.fail(key,
+           fmt::format("a waviness amplitude of {:.4g} m is beyond 1 % of the element diameter",
+                       amplitude),
+           fmt::format("amplitudes up to {:.4g} um (typically 0.01 to 10 um)", limit * 1e6));
+  }
+}
+
+void read_waviness(TableReader& t, const geometry::BearingGeometry& g, surface::DefectSet& set) {
+  const int z = g.elements;
   surface::Waviness w;
   w.surface = read_surface(t);
   const auto orders = t.optional_integer_list("orders");
@@ -67,6 +92,7 @@ void read_waviness(TableReader& t, int z, surface::DefectSet& set) {
       t.fail("orders", fmt::format("order {} is out of range", (*orders)[i]),
              "waves per circumference, 1 to 100000");
     }
+    check_waviness_amplitude(t, "amplitudes", (*amplitudes)[i], g.element_diameter);
     w.orders.push_back(
         {static_cast<int>((*orders)[i]), (*amplitudes)[i], phases ? (*phases)[i] : 0.0});
   }
@@ -78,7 +104,9 @@ void read_waviness(TableReader& t, int z, surface::DefectSet& set) {
 
 // Random waviness: a given amplitude spectrum, random phases (one draw per element for
 // element waviness, so that the balls of a set are not identical).
-void read_random_waviness(TableReader& t, int z, surface::DefectSet& set) {
+void read_random_waviness(TableReader& t, const geometry::BearingGeometry& g,
+                          surface::DefectSet& set) {
+  const int z = g.elements;
   const surface::Surface s = read_surface(t);
   const long long min_order = t.integer("min_order");
   const long long max_order = t.integer("max_order");
@@ -106,6 +134,7 @@ void read_random_waviness(TableReader& t, int z, surface::DefectSet& set) {
       t.fail("spectrum_amplitudes", "amplitudes must be > 0 (log-log interpolation)",
              "lengths > 0");
     }
+    check_waviness_amplitude(t, "spectrum_amplitudes", (*spectrum)[i], g.element_diameter);
   }
   const auto amplitude_at = [&](double k) {
     const auto& o = *spectrum_orders;
@@ -278,8 +307,8 @@ surface::DefectSet read_defects(TableReader& owner, const geometry::BearingGeome
   for (TableReader& t : owner.table_list("defect")) {
     const std::string type =
         t.choice("type", {"waviness", "random_waviness", "off_sized", "misalignment", "pit"});
-    if (type == "waviness") read_waviness(t, geometry.elements, set);
-    if (type == "random_waviness") read_random_waviness(t, geometry.elements, set);
+    if (type == "waviness") read_waviness(t, geometry, set);
+    if (type == "random_waviness") read_random_waviness(t, geometry, set);
     if (type == "off_sized") read_off_sized(t, geometry.elements, set);
     if (type == "misalignment") read_misalignment(t, set);
     if (type == "pit") read_pit(t, geometry, load_line, set);

@@ -363,6 +363,20 @@ model::SpeedProfile read_speed_profile(TableReader& table, SpeedInput* input) {
 
 // ----- [excitation] ------------------------------------------------------------------------
 
+// Base accelerations above 1e7 m/s^2 (1e6 g) are beyond any shaker or shock test (near-field
+// pyroshock reaches ~1e5 g, NASA-STD-7003A) and only overflow the motion's integrals.
+constexpr double kMaxBaseAcceleration = 1e7;
+constexpr const char* kAccelerationLimitValid =
+    "accelerations up to 1e7 m/s^2 (1e6 g); check the unit of the record or the value";
+
+double bounded_acceleration(TableReader& table, const char* key, double value) {
+  if (std::abs(value) > kMaxBaseAcceleration) {
+    table.fail(key, fmt::format("{:.4g} m/s^2 is beyond any base motion", value),
+               kAccelerationLimitValid);
+  }
+  return value;
+}
+
 ExcitationSpec read_excitation(TableReader& table, double duration, double sample_rate) {
   if (!(duration > 0.0) || !(sample_rate > 0.0)) {
     throw std::invalid_argument("read_excitation: duration and sample_rate must be > 0");
@@ -418,7 +432,8 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
     check_keys(table, {"frequency", "amplitude", "phase"});
     const double frequency =
         positive(table, "frequency", Dimension::frequency, "a frequency > 0, e.g. \"120 Hz\"");
-    const double amplitude = positive(table, "amplitude", Dimension::acceleration, amplitude_valid);
+    const double amplitude = bounded_acceleration(
+        table, "amplitude", positive(table, "amplitude", Dimension::acceleration, amplitude_valid));
     const double phase = table.quantity_or("phase", Dimension::angle, 0.0);
     table.finish();
     as_read.frequency = frequency;
@@ -462,7 +477,8 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
                  fmt::format("too fast for a sweep reaching down to {} Hz", f_min),
                  fmt::format("at most {:.4g} octave/min for this lowest frequency", max_rate));
     }
-    const double amplitude = positive(table, "amplitude", Dimension::acceleration, amplitude_valid);
+    const double amplitude = bounded_acceleration(
+        table, "amplitude", positive(table, "amplitude", Dimension::acceleration, amplitude_valid));
     table.finish();
     as_read.amplitude = amplitude;
     as_read.start_frequency = start;
@@ -521,10 +537,13 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
     if (const auto rms = table.optional_quantity("rms", Dimension::acceleration)) {
       if (!(*rms > 0.0))
         table.fail("rms", "must be > 0", "an RMS acceleration > 0, e.g. \"7.9 g\"");
+      bounded_acceleration(table, "rms", *rms);
       // Scale the table shape: S → S·(rms/rms_table)².
       const double table_rms = model::AccelerationPsd(frequency, psd).rms();
       const double scale = (*rms / table_rms) * (*rms / table_rms);
       for (double& s : psd) s *= scale;
+    } else {
+      bounded_acceleration(table, "psd", model::AccelerationPsd(frequency, psd).rms());
     }
     table.finish();
     as_read.psd_frequency = frequency;
@@ -548,6 +567,17 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
   const auto column = table.optional_string("column");
   table.finish();
   Record record = read_acceleration_csv(table, path, column);
+  // A sample beyond any test (finding 19: a record of 1e300 g made the integrator fail, reported
+  // as "cannot compute") is an input error naming the row.
+  for (size_t i = 0; i < record.acceleration.size(); ++i) {
+    if (std::abs(record.acceleration[i]) > kMaxBaseAcceleration) {
+      table.fail("path",
+                 fmt::format("{}: sample {} is {:.4g} m/s^2 ({:.4g} g), beyond {:.0e} m/s^2",
+                             record.path, i + 1, record.acceleration[i],
+                             record.acceleration[i] / 9.80665, kMaxBaseAcceleration),
+                 kAccelerationLimitValid);
+    }
+  }
   as_read.path = record.path;
   as_read.column = column.value_or("");
   // Play the record from t = 0 of the run.

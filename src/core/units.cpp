@@ -24,6 +24,7 @@ const std::array kUnits{
     Unit{"mm", D::length, 1e-3},
     Unit{"um", D::length, 1e-6},
     Unit{"µm", D::length, 1e-6},
+    Unit{"nm", D::length, 1e-9},  // tolerances and waviness amplitudes
     Unit{"in", D::length, inch},
     Unit{"N", D::force, 1.0},
     Unit{"kN", D::force, 1e3},

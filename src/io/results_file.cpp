@@ -1203,6 +1203,17 @@ ResultsData read_csv(const std::string& path) {
         fail_read_line(path, line_number,
                        fmt::format("time is in \"{}\", expected s", header.front().unit));
       }
+      // Two columns of one name: which one a reader means is unknowable (finding 15).
+      for (std::size_t c = 1; c < header.size(); ++c) {
+        for (std::size_t d = 0; d < c; ++d) {
+          if (header[c].name == header[d].name) {
+            fail_read_line(path, line_number,
+                           fmt::format("columns {} and {} are both named \"{}\": column names "
+                                       "must be unique",
+                                       d + 1, c + 1, header[c].name));
+          }
+        }
+      }
       columns = header.size();
       data.channels.assign(header.begin() + 1, header.end());
       data.values.resize(data.channels.size());

@@ -10,6 +10,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string_view>
@@ -21,6 +22,8 @@ namespace raceway::io {
 namespace {
 
 enum class Format { mat, results, plain_csv };
+
+constexpr double kMaxSampleMagnitude = 1e100;
 
 [[noreturn]] void fail(const std::string& path, const std::string& key, const std::string& value,
                        const std::string& problem, const std::string& valid = {}) {
@@ -69,6 +72,28 @@ Format detect_format(const std::string& path) {
   const std::string_view start(head, static_cast<std::size_t>(in.gcount()));
   if (start.starts_with("MATLAB")) return Format::mat;
   if (start == std::string_view("\x89HDF\r\n\x1a\n", 8)) return Format::results;
+  // Finding 21: a file named .h5 without the HDF5 signature was read as a CSV and its bytes
+  // echoed; a binary file is never a CSV either.
+  const std::string extension = lower(std::filesystem::path(path).extension().string());
+  if (extension == ".h5" || extension == ".hdf5" || extension == ".hdf") {
+    fail(path, "file", path, "not an HDF5 file (no HDF5 signature at its start)",
+         "a Raceway results file written by `raceway run`");
+  }
+  {
+    in.clear();
+    in.seekg(0);
+    char block[4096];
+    in.read(block, sizeof block);
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      const auto byte = static_cast<unsigned char>(block[i]);
+      if (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r') {
+        fail(path, "file", path,
+             fmt::format("a binary file (byte {} is 0x{:02x}), not a CSV, HDF5 or MATLAB file", i,
+                         byte),
+             "a Raceway results file, a MATLAB .mat file or a CSV text file");
+      }
+    }
+  }
   // CSV: the first line that is neither empty nor a '#' comment is the header.
   in.clear();
   in.seekg(0);
@@ -258,6 +283,15 @@ PlainCsv read_plain_csv(const std::string& path) {
           csv.units.emplace_back();
         }
       }
+      for (std::size_t c = 1; c < csv.names.size(); ++c) {
+        const auto first = std::find(csv.names.begin(), csv.names.begin() + c, csv.names[c]);
+        if (first != csv.names.begin() + c) {
+          throw InputError({path, line_number}, "header", csv.names[c],
+                           fmt::format("columns {} and {} have the same name",
+                                       first - csv.names.begin() + 1, c + 1),
+                           "unique column names (which one is meant cannot be known)");
+        }
+      }
       csv.columns.resize(fields.size());
       continue;
     }
@@ -338,6 +372,14 @@ SampledSignal read_signal(const std::string& path, const std::string& name,
     if (!std::isfinite(signal.values[i])) {
       fail(path, "signal", name, fmt::format("sample {} is not finite", i),
            "finite samples (a diverged run is analysed only up to its last finite sample)");
+    }
+    // Finding 15: +-1e300 samples gave rms = inf; beyond 1e100 their squares summed over any
+    // record (power, rms, PSD) overflow, and no quantity in SI units is that large.
+    if (std::abs(signal.values[i]) > kMaxSampleMagnitude) {
+      fail(path, "signal", name,
+           fmt::format("sample {} is {:.4g}, beyond +-{:.0e}", i, signal.values[i],
+                       kMaxSampleMagnitude),
+           "samples of magnitude <= 1e100 (check the file's unit or scaling)");
     }
   }
   return signal;

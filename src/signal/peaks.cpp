@@ -31,10 +31,19 @@ std::vector<Peak> find_peaks(const Spectrum& spectrum, const PeakOptions& option
   if (n < 3) return peaks;
   std::vector<double> window;
   window.reserve(2 * options.floor_half_width + 1);
-  for (std::size_t k = 1; k + 1 < n; ++k) {
+  // The Nyquist bin (even N) is not doubled: a line there is one lobe centred on it, while its
+  // neighbours carry the factor 2 of a mirror image (finding 15: a +-1 tone at f_s/2 was a
+  // 1.93 peak at 498.9 Hz). For the shape, the bin is doubled and mirrored about itself.
+  const std::size_t last = n - 1;
+  const auto shape = [&](std::size_t k) {
+    return spectrum.nyquist_last && k == last ? 2.0 * a[k] : a[k];
+  };
+  for (std::size_t k = 1; k < n; ++k) {
     const double f = spectrum.frequency[k];
     if (f < options.min_frequency || f > options.max_frequency) continue;
-    if (!(a[k] > a[k - 1] && a[k] >= a[k + 1])) continue;
+    if (k == last && !spectrum.nyquist_last) continue;
+    const std::size_t right_bin = k == last ? k - 1 : k + 1;
+    if (!(shape(k) > shape(k - 1) && shape(k) >= shape(right_bin))) continue;
     // Local noise floor: median of the bins within ±floor_half_width.
     const std::size_t lo = k > options.floor_half_width ? k - options.floor_half_width : 0;
     const std::size_t hi = std::min(n, k + options.floor_half_width + 1);
@@ -44,15 +53,15 @@ std::vector<Peak> find_peaks(const Spectrum& spectrum, const PeakOptions& option
     std::nth_element(window.begin(), middle, window.end());
     if (!(a[k] > options.floor_factor * *middle)) continue;
     // Frequency: vertex of the parabola through bins k−1, k, k+1.
-    const double left = a[k - 1];
-    const double centre = a[k];
-    const double right = a[k + 1];
+    const double left = shape(k - 1);
+    const double centre = shape(k);
+    const double right = shape(right_bin);
     const double curvature = left - 2.0 * centre + right;
     const double delta = curvature != 0.0 ? 0.5 * (left - right) / curvature : 0.0;
     Peak peak;
     peak.bin = k;
     peak.frequency = f + delta * spectrum.resolution;
-    peak.amplitude = centre;  // the window sets amplitude accuracy (flat-top: < 0.02 %)
+    peak.amplitude = a[k];  // the window sets amplitude accuracy (flat-top: < 0.02 %)
     peaks.push_back(std::move(peak));
   }
   std::sort(peaks.begin(), peaks.end(),

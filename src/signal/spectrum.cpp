@@ -81,6 +81,7 @@ Spectrum amplitude_spectrum(std::span<const double> samples, double sample_rate,
   const auto out = fft.output();
   Spectrum result;
   result.resolution = sample_rate / static_cast<double>(n);
+  result.nyquist_last = n % 2 == 0;
   result.frequency.resize(out.size());
   result.value.resize(out.size());
   for (std::size_t k = 0; k < out.size(); ++k) {
@@ -115,6 +116,7 @@ Spectrum welch_psd(std::span<const double> samples, double sample_rate,
   RealFft fft(length);
   Spectrum result;
   result.resolution = sample_rate / static_cast<double>(length);
+  result.nyquist_last = length % 2 == 0;
   result.frequency.resize(length / 2 + 1);
   result.value.assign(length / 2 + 1, 0.0);
   std::size_t segments = 0;

@@ -175,6 +175,17 @@ bool all_rollers(const BearingSetModel& m) {
 std::string newton_failure_message(const BearingSetModel& m, const LoadCase& load_case,
                                    const NewtonReport& report) {
   std::string text = "no equilibrium found: " + report.failure + ".";
+  // A moment load is named as such (finding 20: 1e9 N*m was explained as a radial/axial one).
+  const double moment = std::hypot(load_case.fixed[3] ? 0.0 : load_case.load[3],
+                                   load_case.fixed[4] ? 0.0 : load_case.load[4]);
+  if (moment > 0.0) {
+    const double radius = 0.5 * m.bearings[0].model.geometry.pitch_diameter;
+    text += fmt::format(
+        " The applied moment of {:.4g} N*m needs contact forces of order M/(d_m/2) = {:.4g} N "
+        "on this bearing set: check moment_x, moment_y (and their unit).",
+        moment, moment / radius);
+    return text;
+  }
   if (m.arrangement == Arrangement::single &&
       m.bearings[0].model.geometry.type == geometry::BearingType::angular_contact_ball &&
       !load_case.fixed[2]) {

@@ -35,6 +35,9 @@ struct Spectrum {
   std::vector<double> frequency;  ///< [Hz], dim N/2 + 1
   std::vector<double> value;      ///< amplitude [signal unit] or density [unit²/Hz], same dim
   double resolution = 0.0;        ///< bin spacing Δf = f_s/N [Hz]
+  /// The last bin is f_s/2 (even N): it has no mirror image, so its value is not doubled and
+  /// a line there folds onto itself (find_peaks compares it doubled with its neighbours).
+  bool nyquist_last = false;
 };
 
 /// Amplitude spectrum of the whole record (one FFT of length N = samples.size()).

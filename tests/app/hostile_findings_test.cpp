@@ -1,0 +1,421 @@
+// Issue 17, findings 14, 15, 19, 20, 21: each reported input, then >= 1000 generated inputs of
+// the same class called in process, asserting the error (its key phrase) or the correct number.
+#include <fmt/core.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "app/cli_runner.hpp"
+#include "raceway/config/case_config.hpp"
+#include "raceway/config/defect_config.hpp"
+#include "raceway/core/error.hpp"
+#include "raceway/core/units.hpp"
+#include "raceway/io/signal_input.hpp"
+#include "raceway/signal/peaks.hpp"
+#include "raceway/signal/spectrum.hpp"
+#include "support/scratch_directory.hpp"
+
+namespace raceway {
+namespace {
+
+using test::run_cli;
+
+// A 2-DOF shaft on one 8-ball angular contact bearing (D = 7.9375 mm), with `defects` appended.
+std::string bearing_case_with(const std::string& defects) {
+  return "[simulation]\nduration = \"0.01 s\"\nsample_rate = \"10 kHz\"\n"
+         "[[body]]\nname = \"shaft\"\ndofs = [\"x\", \"y\"]\nmass = \"5 kg\"\n"
+         "[body.speed]\ntype = \"constant\"\nspeed = \"3000 rpm\"\n"
+         "[[connector]]\ntype = \"bearing\"\nname = \"b\"\nbetween = [\"shaft\", \"ground\"]\n"
+         "[connector.bearing]\ntype = \"angular_contact_ball\"\nelements = 8\n"
+         "element_diameter = \"7.9375 mm\"\npitch_diameter = \"44.96 mm\"\n"
+         "contact_angle = \"25 deg\"\ninner_groove_curvature = 0.52\n"
+         "outer_groove_curvature = 0.52\n" +
+         defects;
+}
+
+std::string message_of(const std::string& text) {
+  try {
+    (void)config::read_case_text(text, "h.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+// The bearing of bearing_case_with, read once (building its stiffness table costs ~2 ms).
+const geometry::BearingGeometry& hostile_bearing() {
+  static const geometry::BearingGeometry g =
+      config::read_case_text(bearing_case_with(""), "h.toml").system.bearings[0].model.geometry;
+  return g;
+}
+
+// The [[defect]] tables of `defects` read against hostile_bearing(), as a case reads them; the
+// error message, or "" and the defects.
+std::string defect_error(const std::string& defects, surface::DefectSet* out = nullptr) {
+  try {
+    const toml::table root = toml::parse(defects);
+    config::TableReader reader(root, "h.toml", "connector[0]");
+    surface::DefectSet set = config::read_defects(reader, hostile_bearing(), 0.0);
+    if (out != nullptr) *out = std::move(set);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+// Finding 14: [0, 0] with 1 um added up to [0] with 2 um; a repeated index is now an error.
+TEST(HostileFindings, OffSizedDuplicateIndexIsAnError) {
+  const std::string m =
+      message_of(bearing_case_with("[[connector.defect]]\ntype = \"off_sized\"\nelements = [0, 0]\n"
+                                   "diameter_deviation = \"1 um\"\n"));
+  EXPECT_NE(m.find("connector[0].defect[0].elements"), std::string::npos) << m;
+  EXPECT_NE(m.find("listed twice"), std::string::npos) << m;
+}
+
+// 1000 generated element lists (1 to 6 indices of 0..7): an error exactly when one repeats;
+// otherwise each listed element carries its own deviation, once.
+TEST(HostileFindings, ElementListsOverGeneratedInputs) {
+  std::mt19937_64 rng(14);
+  int refused = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const int count = 1 + static_cast<int>(rng() % 6);
+    std::vector<int> elements;
+    std::string list, deviations;
+    bool repeated = false;
+    for (int k = 0; k < count; ++k) {
+      const int j = static_cast<int>(rng() % 8);
+      for (int e : elements) repeated = repeated || e == j;
+      elements.push_back(j);
+      list += (k ? ", " : "") + std::to_string(j);
+      deviations += fmt::format("{}\"{} um\"", k ? ", " : "", k + 1);
+    }
+    const bool waviness = rng() % 4 == 0;
+    const std::string defect = waviness ? "[[defect]]\ntype = \"waviness\"\nsurface = \"element\"\n"
+                                          "orders = [3]\namplitudes = [\"0.1 um\"]\nelements = [" +
+                                              list + "]\n"
+                                        : "[[defect]]\ntype = \"off_sized\"\nelements = [" + list +
+                                              "]\ndiameter_deviations = [" + deviations + "]\n";
+    surface::DefectSet d;
+    const std::string m = defect_error(defect, &d);
+    if (repeated) {
+      EXPECT_NE(m.find("connector[0].defect[0].elements"), std::string::npos) << m;
+      EXPECT_NE(m.find("listed twice"), std::string::npos) << list << ": " << m;
+      ++refused;
+      continue;
+    }
+    ASSERT_EQ(m, "");
+    if (waviness) {
+      ASSERT_EQ(d.waviness.size(), 1u);
+      EXPECT_EQ(d.waviness[0].elements, elements);
+    } else {
+      for (int k = 0; k < count; ++k) {
+        EXPECT_DOUBLE_EQ(d.diameter_deviation[static_cast<size_t>(elements[k])], (k + 1) * 1e-6);
+      }
+    }
+  }
+  EXPECT_GT(refused, 200);
+  EXPECT_LT(refused, 900);
+}
+
+// Finding 19: a waviness amplitude of 1 m was "no static equilibrium" (rc 3); amplitudes above
+// 1 % of the element diameter (79.375 um here) are an input error naming the key; 1000 generated
+// amplitudes between 1 nm and 1 m, of both kinds of waviness.
+TEST(HostileFindings, WavinessAmplitudeBoundOverGeneratedInputs) {
+  EXPECT_NE(message_of(bearing_case_with("[[connector.defect]]\ntype = \"waviness\"\n"
+                                         "surface = \"outer_race\"\norders = [9]\n"
+                                         "amplitudes = [\"1 m\"]\n"))
+                .find("amplitudes"),
+            std::string::npos);
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> exponent(-9.0, 0.0);
+  int refused = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const double amplitude = std::pow(10.0, exponent(rng));
+    const bool random = i % 2 == 1;
+    const std::string defect =
+        random ? fmt::format(
+                     "[[defect]]\ntype = \"random_waviness\"\n"
+                     "surface = \"inner_race\"\nmin_order = 2\nmax_order = 4\n"
+                     "spectrum_orders = [2]\nspectrum_amplitudes = [{:.17g}]\nseed = 3\n",
+                     amplitude)
+               : fmt::format(
+                     "[[defect]]\ntype = \"waviness\"\n"
+                     "surface = \"outer_race\"\norders = [5]\namplitudes = [{:.17g}]\n",
+                     amplitude);
+    const std::string m = defect_error(defect);
+    if (amplitude > 0.01 * 7.9375e-3) {
+      EXPECT_NE(m.find(random ? "spectrum_amplitudes" : "amplitudes"), std::string::npos) << m;
+      EXPECT_NE(m.find("79.38 um"), std::string::npos) << m;
+      ++refused;
+    } else {
+      EXPECT_EQ(m, "") << amplitude;
+    }
+  }
+  EXPECT_GT(refused, 100);
+}
+
+const std::string kShakerCase = R"([simulation]
+duration = "0.01 s"
+sample_rate = "10 kHz"
+[[body]]
+name = "housing"
+type = "base"
+[[body]]
+name = "mass"
+dofs = ["z"]
+mass = "1 kg"
+[[connector]]
+type = "spring_damper"
+between = ["mass", "housing"]
+dofs = ["z"]
+stiffness = "1e5 N/m"
+damping = "10 N*s/m"
+[excitation]
+direction = "z"
+)";
+
+// Finding 19: an excitation record of 1e300 g made the integrator fail (rc 3); now an input
+// error naming the file and row. Then 1000 generated sine, sweep and rms amplitudes 1e-3..1e12
+// m/s^2: refused exactly above 1e7 m/s^2.
+TEST(HostileFindings, ExcitationAccelerationBoundOverGeneratedInputs) {
+  test::ScratchDirectory dir;
+  const std::string record = dir.file("huge.csv");
+  {
+    std::ofstream out(record);
+    out << "time [s],acceleration [g]\n";
+    for (int i = 0; i < 200; ++i) out << i * 1e-4 << "," << (i % 2 ? 1e300 : -1e300) << "\n";
+  }
+  const std::string path = dir.file("c.toml");
+  std::ofstream(path) << kShakerCase << "type = \"file\"\npath = \"huge.csv\"\n";
+  try {
+    (void)config::read_case(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "excitation.path");
+    EXPECT_NE(std::string(e.what()).find("sample 1 is"), std::string::npos) << e.what();
+  }
+  std::mt19937_64 rng(1919);
+  std::uniform_real_distribution<double> exponent(-3.0, 12.0);
+  int refused = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const double a = std::pow(10.0, exponent(rng));
+    std::string table;
+    const char* key = "amplitude";
+    switch (i % 3) {
+      case 0:
+        table = fmt::format("type = \"sine\"\nfrequency = \"50 Hz\"\namplitude = {}\n", a);
+        break;
+      case 1:
+        table = fmt::format(
+            "type = \"sweep\"\nstart_frequency = \"20 Hz\"\nstop_frequency = \"200 Hz\"\n"
+            "octaves_per_minute = 2\namplitude = {}\n",
+            a);
+        break;
+      default:
+        key = "rms";
+        table = fmt::format(
+            "type = \"random\"\npsd_frequency = [500, 2000]\npsd = [1, 1]\nrms = {}\n", a);
+    }
+    const std::string m = message_of(kShakerCase + table);
+    if (a > 1e7) {
+      EXPECT_NE(m.find(std::string("excitation.") + key), std::string::npos) << m;
+      EXPECT_NE(m.find("1e6 g"), std::string::npos) << m;
+      ++refused;
+    } else {
+      EXPECT_EQ(m, "") << table;
+    }
+  }
+  EXPECT_GT(refused, 200);
+}
+
+// Finding 15: a +-1 tone at Nyquist was reported as 1.93 at 498.9 Hz (true: 1 at 500 Hz). Over
+// 1000 generated records (even N, random amplitude, window, rate) the strongest peak is at f_s/2
+// with the tone's amplitude (exact: a bin-centred line, 1e-9), and the bins next to it are no
+// peaks.
+TEST(HostileFindings, ToneAtNyquistOverGeneratedRecords) {
+  std::mt19937_64 rng(15);
+  const signal::Window windows[] = {signal::Window::rectangular, signal::Window::hann,
+                                    signal::Window::flattop};
+  for (int i = 0; i < 1000; ++i) {
+    const std::size_t n = 2 * (8 + rng() % 56);  // few distinct FFT sizes: plans are cached
+    const double amplitude = std::pow(10.0, std::uniform_real_distribution<double>(-6, 6)(rng));
+    const double rate = std::uniform_real_distribution<double>(100.0, 1e5)(rng);
+    const signal::Window window = windows[i % 3];
+    std::vector<double> x(n);
+    for (std::size_t k = 0; k < n; ++k) x[k] = k % 2 ? -amplitude : amplitude;
+    const signal::Spectrum s = signal::amplitude_spectrum(x, rate, window, false);
+    const auto peaks = signal::find_peaks(s);
+    ASSERT_FALSE(peaks.empty()) << n;
+    EXPECT_DOUBLE_EQ(peaks[0].frequency, 0.5 * rate) << n;
+    EXPECT_NEAR(peaks[0].amplitude, amplitude, 1e-9 * amplitude) << n;
+    for (std::size_t p = 1; p < peaks.size(); ++p) {
+      EXPECT_LT(peaks[p].amplitude, 1e-6 * amplitude) << n << " " << peaks[p].frequency;
+    }
+  }
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string signal_error(const std::string& path, const std::string& name) {
+  try {
+    (void)io::read_signal(path, name);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+// Finding 15: +-1e300 samples gave rms inf and skewness -nan; beyond 1e100 a sample is an input
+// error naming it. 1000 generated magnitudes 10^0..10^308.
+TEST(HostileFindings, SampleMagnitudeBoundOverGeneratedInputs) {
+  test::ScratchDirectory dir;
+  std::mt19937_64 rng(300);
+  std::uniform_real_distribution<double> exponent(0.0, 308.0);
+  int refused = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const double big = std::pow(10.0, exponent(rng));
+    const std::size_t at = rng() % 8;
+    std::string text = "t,x\n";
+    for (std::size_t k = 0; k < 8; ++k) {
+      text += fmt::format("{},{:.17g}\n", 1e-3 * static_cast<double>(k), k == at ? -big : 0.5);
+    }
+    const std::string path = dir.file(fmt::format("m{}.csv", i));
+    write_text(path, text);
+    const std::string m = signal_error(path, "x");
+    if (big > 1e100) {
+      EXPECT_NE(m.find(fmt::format("sample {} is", at)), std::string::npos) << m;
+      EXPECT_NE(m.find("1e100"), std::string::npos) << m;
+      ++refused;
+    } else {
+      EXPECT_EQ(m, "");
+    }
+  }
+  EXPECT_GT(refused, 500);
+}
+
+// Finding 15: a CSV with two columns named x silently took the first. 1000 generated headers of
+// 2..5 names from {x, y, z, a}, as plain CSV and as results CSV (time [s] first).
+TEST(HostileFindings, DuplicateColumnNamesOverGeneratedHeaders) {
+  test::ScratchDirectory dir;
+  std::mt19937_64 rng(1515);
+  const char* names[] = {"x", "y", "z", "a"};
+  int refused = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const bool results = i % 2 == 1;
+    const std::size_t count = 2 + rng() % 4;
+    std::vector<std::string> header;
+    bool repeated = false;
+    for (std::size_t c = 0; c < count; ++c) {
+      const std::string name = names[rng() % 4];
+      for (const auto& h : header) repeated = repeated || h == name;
+      header.push_back(name);
+    }
+    std::string text = results ? "time [s]" : "t";
+    for (const auto& h : header) text += fmt::format(",{} [m]", h);
+    text += "\n";
+    for (int row = 0; row < 4; ++row) {
+      text += fmt::format("{}", row * 1e-3);
+      for (std::size_t c = 0; c < count; ++c) text += fmt::format(",{}", c);
+      text += "\n";
+    }
+    const std::string path = dir.file(fmt::format("d{}.csv", i));
+    write_text(path, text);
+    const std::string m = signal_error(path, header[0]);
+    if (repeated) {
+      EXPECT_TRUE(m.find("same name") != std::string::npos ||
+                  m.find("must be unique") != std::string::npos)
+          << text << m;
+      ++refused;
+    } else {
+      EXPECT_EQ(m, "") << text;
+    }
+  }
+  EXPECT_GT(refused, 300);
+}
+
+// Finding 21: a non-HDF5 file named .h5 was read as a CSV and its bytes printed; 1000 generated
+// binary files (random bytes, one NUL at least) named .h5 say "not an HDF5 file", others "a
+// binary file", and no message carries a control byte.
+TEST(HostileFindings, BinaryFilesOverGeneratedContents) {
+  test::ScratchDirectory dir;
+  std::mt19937_64 rng(21);
+  for (int i = 0; i < 1000; ++i) {
+    std::string bytes(1 + rng() % 300, '\0');
+    for (char& b : bytes) b = static_cast<char>(rng() % 256);
+    bytes[rng() % bytes.size()] = '\0';
+    if (bytes.starts_with("MATLAB")) bytes[0] = 'X';
+    const bool h5 = i % 2 == 0;
+    const std::string path = dir.file(fmt::format("f{}.{}", i, h5 ? "h5" : "dat"));
+    write_text(path, bytes);
+    const std::string m = signal_error(path, "x");
+    EXPECT_NE(m.find(h5 ? "not an HDF5 file" : "a binary file"), std::string::npos) << m;
+    for (char c : m) EXPECT_TRUE(static_cast<unsigned char>(c) >= 0x20) << m;
+  }
+}
+
+// Finding 20: the hints name things that exist and the errors name what caused them.
+TEST(HostileFindings, MessagesNameTheRightThing) {
+  // "0.1 nm" (the absolute-tolerance hint) is a unit; 1000 generated nm values parse exactly.
+  std::mt19937_64 rng(20);
+  for (int i = 0; i < 1000; ++i) {
+    const double v = std::uniform_real_distribution<double>(-1e3, 1e3)(rng);
+    EXPECT_DOUBLE_EQ(units::parse_quantity(fmt::format("{:.17g} nm", v), units::Dimension::length),
+                     v * 1e-9);
+  }
+  // Both [material] and [bearing.material]: named at [material], not a key it lacks.
+  test::ScratchDirectory dir;
+  const std::string materials = dir.file("materials.toml");
+  write_text(materials,
+             "[bearing]\ncatalogue = \"Harris 209 deep groove\"\n[bearing.material]\n"
+             "density = \"7800 kg/m^3\"\n[material]\npoissons_ratio = 0.3\n[load]\n"
+             "radial_x = \"4.45 kN\"\n");
+  const auto both = run_cli("static '" + materials + "'");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find(":5: material: both [material] and [bearing.material]"),
+            std::string::npos)
+      << both.err;
+  EXPECT_EQ(both.err.find("youngs_modulus"), std::string::npos) << both.err;
+  // run --report into a missing directory blames --report, not -o.
+  const auto report = run_cli("run examples/thesis_2dof.toml -o '" + dir.file("r.h5") +
+                              "' --report /nodir/x/y --quiet");
+  EXPECT_EQ(report.exit_code, 2);
+  EXPECT_NE(report.err.find("--report = \"/nodir/x/y\""), std::string::npos) << report.err;
+  // A moment no bearing can carry is named as a moment (was a radial/axial-load story), and
+  // never a SIGSEGV (NaN contact angles indexed the stiffness table).
+  const std::string moment = dir.file("moment.toml");
+  write_text(moment,
+             "[bearing]\ntype = \"angular_contact_ball\"\nelements = 10\n"
+             "element_diameter = \"6.35 mm\"\npitch_diameter = \"24.5 mm\"\n"
+             "contact_angle = \"13 deg\"\ninner_groove_curvature = 0.52\n"
+             "outer_groove_curvature = 0.53\n[load]\naxial = \"100 N\"\nmoment_x = \"1e9 N*m\"\n");
+  const auto m = run_cli("static '" + moment + "'");
+  EXPECT_EQ(m.exit_code, 3) << m.err;
+  EXPECT_NE(m.err.find("moment of 1e+09 N*m"), std::string::npos) << m.err;
+  EXPECT_EQ(m.err.find("radial load"), std::string::npos) << m.err;
+  // --speed-signal of a length signal names --speed-signal and the file's unit, not a
+  // --speed-unit never given.
+  const std::string run_file = dir.file("run.h5");
+  ASSERT_EQ(run_cli("run examples/thesis_2dof.toml -o '" + run_file + "' --quiet").exit_code, 0);
+  const auto speed =
+      run_cli("analyze '" + run_file + "' --signal shaft.x --orders --speed-signal shaft.x");
+  EXPECT_EQ(speed.exit_code, 2);
+  EXPECT_NE(speed.err.find("--speed-signal = shaft.x"), std::string::npos) << speed.err;
+  EXPECT_NE(speed.err.find("'m' is not a speed"), std::string::npos) << speed.err;
+  // Finding 21 through the CLI: no raw bytes on the terminal.
+  const std::string fake = dir.file("fake.h5");
+  write_text(fake, std::string("\x01\x02garbage\n\xff\xfe", 12));
+  const auto a = run_cli("analyze '" + fake + "' --signal x");
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_NE(a.err.find("not an HDF5 file"), std::string::npos) << a.err;
+}
+
+}  // namespace
+}  // namespace raceway
