@@ -675,6 +675,7 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
   std::vector<RecordedSignal> channels;
   std::vector<std::string> bearings;
   double duration = 0.0;
+  std::set<std::string> files_read;  // besides the base case: an excitation record, ...
   for (std::size_t i = 0; i < plan.case_count; ++i) {
     plan.case_texts.push_back(build_case_text(plan, base_table, axis_values, key_lines, i));
     const std::string& case_text = plan.case_texts.back();
@@ -686,6 +687,9 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
           {path, 0}, error.key(), error.value(),
           fmt::format("{} is not a valid case: {}", plan.case_description(i), error.problem()),
           error.valid());
+    }
+    for (const std::string& file : input_files(c)) {
+      if (file != plan.base_path) files_read.insert(file);
     }
     const double interval = 1.0 / c.simulation.sample_rate;
     const auto samples =
@@ -706,6 +710,11 @@ SweepPlan read_sweep_text(const std::string& text, const std::string& path,
                                    plan.record_samples, plan.record_sample_rate),
                        "do not vary simulation.duration or sample_rate with [sweep.record]");
     }
+  }
+  // The journal's identity covers what the cases read, not only the two texts (finding 10: an
+  // excitation record changed between kill and resume mixed old and new cases in one dataset).
+  for (const std::string& file : files_read) {
+    plan.hash = fnv1a(read_text_file(file), fnv1a(file, plan.hash));
   }
   std::set<std::string> channel_names;
   for (const auto& ch : channels) channel_names.insert(ch.name);

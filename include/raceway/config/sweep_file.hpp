@@ -104,7 +104,7 @@ struct SweepPlan {
   std::string base_text;    ///< its text
   std::string combination;  ///< "grid" or "zip"
   std::uint64_t seed = 0;
-  std::uint64_t hash = 0;  ///< FNV-1a of text + base_text (identifies a journal)
+  std::uint64_t hash = 0;  ///< FNV-1a of text, base_text and every file a case reads (journal id)
   std::size_t case_count = 0;
   std::vector<Axis> axes;
   std::vector<std::vector<std::size_t>> value_index;  ///< [case][axis] index into axis values

@@ -1,7 +1,8 @@
 // The sweep dataset (docs/sweep.md): one HDF5 file per sweep, resumable and never unreadable.
 //
 // The source of truth while a sweep runs is an append-only journal OUT.journal: a header line
-// ("raceway-sweep-journal 1 <hash> <cases>", the hash of the sweep and base case texts) and one
+// ("raceway-sweep-journal 1 <hash> <cases>", the hash of the sweep and base case texts and of every
+// file a case reads, e.g. an excitation record) and one
 // encode()d CaseResult per line, each written and fsync'd as the case completes. The HDF5 file
 // OUT is a snapshot rebuilt from the plan and the journal: written to OUT.partial, fsync'd and
 // renamed over OUT, so OUT is always a complete file (complete = 0 until every case is in).
