@@ -2,10 +2,12 @@
 // Hertz contact of one rolling element under normal load Q on the inner and outer raceway.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "raceway/bearing/element_results.hpp"
 #include "raceway/config/catalogue.hpp"
 #include "raceway/contact/hertz_point.hpp"
 #include "raceway/contact/line_contact.hpp"
@@ -40,6 +42,17 @@ nlohmann::json line_json(const contact::LineContact& c, const contact::LineConta
 
 void print_row(const char* label, double inner, double outer, const char* unit, double scale) {
   fmt::print("{:<30} {:>14.6g} {:>14.6g}  {}\n", label, inner * scale, outer * scale, unit);
+}
+
+// Issue 17 item 3: `contact --load 1e15 N` answered with rc 0; beyond the model's validity the
+// answer is "cannot compute" (exit 3), naming the quantity and the limit.
+void check_plausible(double max_pressure, double approach, double element_diameter,
+                     const std::string& load_text) {
+  const std::string m =
+      bearing::implausible_contact(max_pressure, approach, element_diameter, "this contact");
+  if (!m.empty()) {
+    throw ComputeError(fmt::format("--load {}: {}; a smaller --load", load_text, m));
+  }
 }
 
 }  // namespace
@@ -88,6 +101,8 @@ void add_contact_command(CLI::App& app) {
       const auto c = contact::ball_race_contacts(bearing, angle, method);
       const auto si = contact::evaluate(c.inner, load);
       const auto so = contact::evaluate(c.outer, load);
+      check_plausible(std::max(si.max_pressure, so.max_pressure), si.approach + so.approach,
+                      bearing.element_diameter, o.load);
       out["contact_angle"] = angle;
       out["method"] = o.method;
       out["load_deflection_exponent"] = 1.5;
@@ -125,6 +140,8 @@ void add_contact_command(CLI::App& app) {
     const auto c = contact::roller_race_contacts(bearing);
     const auto si = contact::evaluate(c.inner, load);
     const auto so = contact::evaluate(c.outer, load);
+    check_plausible(std::max(si.max_pressure, so.max_pressure), si.approach + so.approach,
+                    bearing.element_diameter, o.load);
     out["load_deflection_exponent"] = contact::palmgren_exponent;
     out["inner"] = line_json(c.inner, si);
     out["outer"] = line_json(c.outer, so);

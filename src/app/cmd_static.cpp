@@ -57,6 +57,8 @@ void add_static_command(CLI::App& app) {
   cmd->callback([] {
     const config::StaticCase c = config::read_static_case(o.file, true);
     const statics::BearingSetModel model = config::compile_static_case(c);
+    if (const std::string m = statics::implausible_preload(model); !m.empty())
+      throw ComputeError(m);
     const statics::SetEquilibrium e = statics::solve(model, c.load_case);
 
     std::vector<BearingReport> reports;
@@ -74,6 +76,16 @@ void add_static_command(CLI::App& app) {
       r.loaded = e.bearing_data[b].loaded_elements;
       zone = std::max(zone, r.load_zone_half_angle);
       reports.push_back(std::move(r));
+    }
+    // Plausibility (issue 17 item 3): an equilibrium beyond the contact model's validity is no
+    // answer (exit 3), e.g. a preload of 1e12 N or 11 m of interference in a 24.5 mm bearing.
+    for (const auto& r : reports) {
+      const std::string implausible = bearing::implausible_result(
+          r.bearing->model, r.elements, r.name.empty() ? "the bearing" : "bearing " + r.name);
+      if (!implausible.empty()) {
+        throw ComputeError("no valid equilibrium: " + implausible +
+                           "; the loads are beyond what the bearing can carry");
+      }
     }
     for (const auto& r : reports) {
       if (r.peak.max_pressure > peak_pressure) {

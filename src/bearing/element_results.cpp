@@ -1,6 +1,8 @@
 // Per-element contact results, pressure peak and load zone (element_results.hpp).
 #include "raceway/bearing/element_results.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -97,6 +99,37 @@ PressurePeak peak_pressure(const std::vector<ElementResult>& elements) {
     }
   }
   return peak;
+}
+
+std::string implausible_contact(double max_pressure, double deflection, double element_diameter,
+                                const std::string& where) {
+  if (!(max_pressure <= max_plausible_pressure)) {
+    return fmt::format(
+        "the Hertz pressure of {} is {:.4g} GPa, above the limit of {:.0f} GPa beyond which the "
+        "elastic contact model is meaningless (ISO 76 rates static capacity at 4.2 GPa)",
+        where, max_pressure * 1e-9, max_plausible_pressure * 1e-9);
+  }
+  const double limit = max_plausible_deflection_share * element_diameter;
+  if (!(deflection <= limit)) {
+    return fmt::format(
+        "the contact deflection of {} is {:.4g} mm, above the limit of {:.0f} % of the element "
+        "diameter ({:.4g} mm) beyond which Hertz contact theory does not apply",
+        where, deflection * 1e3, max_plausible_deflection_share * 100.0, limit * 1e3);
+  }
+  return {};
+}
+
+std::string implausible_result(const BearingModel& model,
+                               const std::vector<ElementResult>& elements,
+                               const std::string& name) {
+  for (size_t j = 0; j < elements.size(); ++j) {
+    const ElementResult& e = elements[j];
+    const std::string m =
+        implausible_contact(std::max(e.inner.max_pressure, e.outer.max_pressure), e.deflection,
+                            model.geometry.element_diameter, fmt::format("{} element {}", name, j));
+    if (!m.empty()) return m;
+  }
+  return {};
 }
 
 double load_zone_half_angle(const BearingModel& model, const Vector5& u) {

@@ -11,6 +11,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "raceway/bearing/element_results.hpp"
 #include "raceway/core/error.hpp"
 
 namespace raceway::statics {
@@ -202,6 +203,16 @@ std::string newton_failure_message(const BearingSetModel& m, const LoadCase& loa
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
+
+std::string implausible_preload(const BearingSetModel& m) {
+  const double diameter = m.bearings[0].model.geometry.element_diameter;
+  if (std::abs(m.preload_offset) <= diameter) return {};
+  return fmt::format(
+      "no valid preload state: the preload of {:.4g} N needs an axial interference of {:.4g} mm, "
+      "larger than the element diameter ({:.4g} mm), the limit of what the bearing can take; "
+      "check preload_force (and its unit)",
+      m.preload_force, m.preload_offset * 1e3, diameter * 1e3);
+}
 
 AxialPreload axial_preload(const BearingModel& m, double axial_load) {
   if (m.law != ElementLaw::ball) {
@@ -594,6 +605,9 @@ AxialCurve axial_curve(const BearingSetModel& m, double from, double to, int poi
         "a cylindrical roller bearing carries no axial load (no flange contact is modelled): it "
         "has no axial load–deflection curve");
   }
+  if (const std::string m_text = implausible_preload(m); !m_text.empty()) {
+    throw ComputeError(m_text);
+  }
   AxialCurve curve;
   LoadCase axial;
   axial.fixed = {true, true, false, true, true};
@@ -640,6 +654,21 @@ AxialCurve axial_curve(const BearingSetModel& m, double from, double to, int poi
       throw ComputeError(fmt::format("axial load {:.6g} N: {}", F, error.what()));
     }
     warm = solution;
+    // Plausibility at the two ends, where the contacts are loaded most (issue 17 item 3:
+    // `curve --from -1e12 N` answered with rc 0).
+    if (index == 0 || index == points - 1) {
+      for (size_t b = 0; b < m.bearings.size(); ++b) {
+        const std::string implausible = bearing::implausible_result(
+            m.bearings[b].model, bearing::element_results(m.bearings[b].model, e.bearing_data[b]),
+            "bearing " + m.bearings[b].name);
+        if (!implausible.empty()) {
+          throw ComputeError(
+              fmt::format("axial load {:.6g} N: {}; beyond what the bearings can "
+                          "carry: a smaller --from/--to range",
+                          F, implausible));
+        }
+      }
+    }
     curve.points[static_cast<size_t>(index)] = {F, e.displacement[2], e.stiffness(2, 2)};
     curve.total_iterations += e.iterations;
     curve.max_residual = std::max(curve.max_residual, e.residual);

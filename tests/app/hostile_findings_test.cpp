@@ -12,9 +12,12 @@
 #include <vector>
 
 #include "app/cli_runner.hpp"
+#include "raceway/bearing/element_results.hpp"
 #include "raceway/config/case_config.hpp"
+#include "raceway/config/catalogue.hpp"
 #include "raceway/config/defect_config.hpp"
 #include "raceway/config/sweep_file.hpp"
+#include "raceway/contact/hertz_point.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/core/units.hpp"
 #include "raceway/io/signal_input.hpp"
@@ -457,6 +460,71 @@ TEST(HostileFindings, SweepIdentityCoversFilesTheCasesRead) {
   }
   write_text(dir.file("base.csv"), record);
   EXPECT_EQ(hash(), original);
+}
+
+// Item 3 (finding 11): results beyond the contact model's validity are "cannot compute" (exit 3)
+// naming the quantity and the limit: the reported inputs through the CLI.
+TEST(HostileFindings, ImplausibleStaticResultsExitThree) {
+  test::ScratchDirectory dir;
+  const auto contact = run_cli("contact 'Harris 209 deep groove' --load '1e15 N'");
+  EXPECT_EQ(contact.exit_code, 3) << contact.err;
+  EXPECT_NE(contact.err.find("Hertz pressure"), std::string::npos) << contact.err;
+  EXPECT_NE(contact.err.find("8 GPa"), std::string::npos) << contact.err;
+  const std::string radial = dir.file("radial.toml");
+  write_text(radial,
+             "[bearing]\ncatalogue = \"Harris 209 deep groove\"\n[load]\n"
+             "radial_x = \"1e9 N\"\n");
+  const auto load = run_cli("static '" + radial + "'");
+  EXPECT_EQ(load.exit_code, 3) << load.err;
+  EXPECT_NE(load.err.find("no valid equilibrium"), std::string::npos) << load.err;
+  const auto curve = run_cli(
+      "curve examples/static_esa_soft_preload_250.toml --from '-1e12 N' "
+      "--to '10 N'");
+  EXPECT_EQ(curve.exit_code, 3) << curve.err;
+  EXPECT_NE(curve.err.find("axial load -1e+12 N"), std::string::npos) << curve.err;
+  std::ifstream in(std::string(test::source_dir()) + "/examples/static_esa_hard_preload.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string given = "preload_force = \"160 N\"";
+  text.replace(text.find(given), given.size(), "preload_force = \"1e12 N\"");
+  const std::string preload = dir.file("preload.toml");
+  write_text(preload, text);
+  const auto p = run_cli("static '" + preload + "'");
+  EXPECT_EQ(p.exit_code, 3) << p.err;
+  EXPECT_NE(p.err.find("axial interference"), std::string::npos) << p.err;
+  EXPECT_NE(p.err.find("larger than the element diameter (6.35 mm)"), std::string::npos) << p.err;
+  // The shipped example itself is within the limits.
+  EXPECT_EQ(run_cli("static examples/static_esa_hard_preload.toml").exit_code, 0);
+}
+
+// 1000 generated ball loads 1 mN .. 1e15 N on the Harris 209 contacts: refused exactly above one
+// load Q*, where p_max = 8 GPa; Hertz p_max ∝ Q^(1/3) (Harris & Kotzalas eq. 6.47) puts it at
+// Q* = Q_ref (8 GPa / p_ref)^3 from any reference load (1e-9 relative).
+TEST(HostileFindings, ContactPlausibilityOverGeneratedLoads) {
+  const geometry::BearingGeometry* g = config::Catalogue::builtin().find("Harris 209 deep groove");
+  ASSERT_NE(g, nullptr);
+  const auto c = contact::ball_race_contacts(*g, g->contact_angle, contact::HertzMethod::exact);
+  const auto p_of = [&](double q) {
+    return std::max(contact::evaluate(c.inner, q).max_pressure,
+                    contact::evaluate(c.outer, q).max_pressure);
+  };
+  const double q_star = 1000.0 * std::pow(bearing::max_plausible_pressure / p_of(1000.0), 3.0);
+  EXPECT_NEAR(p_of(q_star), bearing::max_plausible_pressure,
+              1e-9 * bearing::max_plausible_pressure);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> exponent(-3.0, 15.0);
+  for (int i = 0; i < 1000; ++i) {
+    const double q = std::pow(10.0, exponent(rng));
+    if (std::abs(q / q_star - 1.0) < 1e-6) continue;
+    const auto si = contact::evaluate(c.inner, q);
+    const auto so = contact::evaluate(c.outer, q);
+    const std::string m =
+        bearing::implausible_contact(std::max(si.max_pressure, so.max_pressure),
+                                     si.approach + so.approach, g->element_diameter, "the contact");
+    EXPECT_EQ(!m.empty(), q > q_star) << q << " " << m;
+    if (q > q_star) {
+      EXPECT_NE(m.find("Hertz pressure of the contact"), std::string::npos) << m;
+    }
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 // (number of loaded slices × slice width / 2).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "raceway/bearing/bearing_model.hpp"
@@ -43,6 +44,24 @@ struct PressurePeak {
   double azimuth = 0.0;       ///< ψ of that element [rad]
 };
 PressurePeak peak_pressure(const std::vector<ElementResult>& elements);
+
+/// Limits of the elastic contact model (issue 17 item 3). ISO 76:2006 rates a bearing's static
+/// capacity at a Hertz pressure of 4.2 GPa (ball bearings; 4.0 GPa rollers), where bearing steel
+/// is already permanently deformed by 1e-4 of the element diameter; at twice that the material has
+/// yielded deeply and an elastic Hertz solution is no answer. An element approach beyond 5 % of
+/// its diameter breaks Hertz's small-contact assumption (contact size ≪ radii of curvature).
+inline constexpr double max_plausible_pressure = 8e9;           ///< [Pa]
+inline constexpr double max_plausible_deflection_share = 0.05;  ///< of the element diameter
+
+/// One contact (pressure p [Pa], total deflection δ [m] of an element of diameter D [m]) beyond
+/// those limits, as a sentence naming the quantity, value, limit and `where`; "" when within.
+std::string implausible_contact(double max_pressure, double deflection, double element_diameter,
+                                const std::string& where);
+
+/// The first result of `elements` beyond those limits, as a sentence naming the quantity, its
+/// value, the limit and where (bearing `name`, element j); "" when all are within them.
+std::string implausible_result(const BearingModel& model,
+                               const std::vector<ElementResult>& elements, const std::string& name);
 
 /// Load-zone half-angle [rad]: half the total angular measure of the azimuths ψ ∈ [0, 2π) at which
 /// an element placed there would be loaded (δ(ψ) > 0, no surface deviations), from a 3600-point

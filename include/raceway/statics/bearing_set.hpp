@@ -145,6 +145,10 @@ struct LoadCase {
   Vector5 displacement = Vector5::Zero();  ///< held values; start for the free DOFs
 };
 
+/// A preload whose axial interference exceeds the element diameter (issue 17 item 3: a
+/// preload_force of 1e12 N gave 11 m in a 24.5 mm bearing) as a sentence; "" otherwise.
+std::string implausible_preload(const BearingSetModel& m);
+
 struct SolveSettings {
   int max_iterations = 200;
   double tolerance = 1e-12;  ///< on the residual, relative to the load / internal force scale

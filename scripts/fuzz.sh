@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# Run one libFuzzer target (or all) for a given time (docs/fuzzing.md):
+#   scripts/fuzz.sh TARGET SECONDS     TARGET: case, sweep, signal_csv, signal_mat, signal_h5,
+#                                      units, or all (SECONDS each)
+# Builds the targets with clang in build-fuzz/ (-DRACEWAY_FUZZ=ON: ASan + UBSan + libFuzzer), seeds
+# build-fuzz/corpus/TARGET from examples/ and tests/ (small generated .mat/.h5/.csv records too),
+# and runs TARGET over that corpus; what it finds goes to build-fuzz/findings/TARGET/ and the
+# script exits non-zero. Prints "fuzz TARGET: N executions in S s, no finding" on success.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+if [ $# -ne 2 ]; then
+  echo "usage: scripts/fuzz.sh TARGET SECONDS (TARGET: case sweep signal_csv signal_mat signal_h5 units all)" >&2
+  exit 2
+fi
+target=$1
+seconds=$2
+all=(case sweep signal_csv signal_mat signal_h5 units)
+if ! command -v clang++ > /dev/null; then
+  echo "fuzz: clang++ not found (bash scripts/setup.sh installs clang and libclang-rt-14-dev)" >&2
+  exit 3
+fi
+dir=build-fuzz
+if [ ! -f "$dir/CMakeCache.txt" ]; then
+  generator=()
+  if command -v ninja > /dev/null; then generator=(-G Ninja); fi
+  CC=clang CXX=clang++ cmake -S . -B "$dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DRACEWAY_FUZZ=ON -DRACEWAY_BUILD_TESTS=OFF -DRACEWAY_BUILD_BENCHMARKS=OFF > "$dir.configure.log" 2>&1 ||
+    { cat "$dir.configure.log"; exit 4; }
+fi
+cmake --build "$dir" -j"$(nproc)" > "$dir/build.log" 2>&1 || { tail -40 "$dir/build.log"; exit 4; }
+
+# Seeds: every case and sweep file of examples/ and tests/, and small records of each format.
+seed() {  # target
+  local corpus=$dir/corpus/$1
+  mkdir -p "$corpus"
+  case $1 in
+    case)
+      grep -L '^\[sweep\]' examples/*.toml tests/app/data/*.toml | xargs -I{} cp {} "$corpus/"
+      ;;
+    sweep) grep -l '^\[sweep\]' examples/*.toml | xargs -I{} cp {} "$corpus/" ;;
+    units)
+      local i=0
+      for text in "1 mm" "7.9375 mm" "20 kHz" "1797 rpm" "0.01 g^2/Hz" "1e5 N*s/m" "2 kg*m^2" \
+        "3.5 N*m" "-0.5 um" "1e-9 s" "90 deg" "100 GPa" "nan N" "1e400 s" "12 lbf/in"; do
+        for d in 0 1 2 3 4 5 6; do printf "\\$(printf '%03o' $d)%s" "$text" > "$corpus/u$i"; i=$((i + 1)); done
+      done
+      ;;
+    signal_csv | signal_h5)
+      printf 't,x [m],y\n0,1,2\n0.001,-1,3\n0.002,0.5,4\n' > "$corpus/plain.csv"
+      printf '# comment\ntime,acceleration [g],speed [rpm]\n0,0.1,600\n1e-4,0.2,600\n2e-4,-0.1,601\n' > "$corpus/excitation.csv"
+      local ext=csv
+      if [ "$1" = signal_h5 ]; then ext=h5; rm -f "$corpus"/*.csv; fi
+      local args=(-o "$corpus/run.$ext" --quiet --duration "2 ms")
+      if [ $ext = csv ]; then args+=(--csv); fi
+      "$dir/bin/raceway" run examples/thesis_2dof.toml "${args[@]}" > /dev/null
+      ;;
+    signal_mat)
+      /usr/bin/python3 - "$corpus" <<'EOF'
+import sys, numpy, scipy.io
+d = sys.argv[1]
+t = numpy.arange(64) / 12000.0
+scipy.io.savemat(d + "/cwru_like.mat", {"X097_DE_time": numpy.sin(2 * numpy.pi * 1000 * t)[:, None],
+                                         "X097RPM": numpy.array([[1797.0]])})
+scipy.io.savemat(d + "/fs.mat", {"x": numpy.cos(t * 7000), "fs": 12000.0, "name": "a string"})
+scipy.io.savemat(d + "/compressed.mat", {"x": numpy.arange(32.0), "Fs": 100.0}, do_compression=True)
+EOF
+      ;;
+  esac
+}
+
+run_one() {  # target seconds
+  local name=$1 time=$2 corpus=$dir/corpus/$1 findings=$dir/findings/$1
+  seed "$name"
+  mkdir -p "$findings"
+  local log=$dir/fuzz_$name.log
+  # -rss_limit_mb: a parser must not need GBs for a small input (issue 17: bounds before work).
+  if "$dir/fuzz/fuzz_$name" "$corpus" -max_total_time="$time" -max_len=8192 -timeout=10 \
+    -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1; then
+    local runs
+    runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
+    echo "fuzz $name: $runs executions in $time s, no finding"
+  else
+    tail -60 "$log"
+    echo "fuzz $name: FINDING (input in $findings/, log $log)"
+    return 1
+  fi
+}
+
+rm -f /dev/shm/raceway_fuzz_* 2> /dev/null || true
+if [ "$target" = all ]; then
+  status=0
+  for t in "${all[@]}"; do run_one "$t" "$seconds" || status=1; done
+  exit $status
+fi
+run_one "$target" "$seconds"
