@@ -86,7 +86,54 @@ std::string closest_match(std::string_view word, const std::set<std::string>& ca
   return closest_in(word, candidates);
 }
 
+namespace {
+
+// TOML 1.0 allows non-ASCII text only inside strings and comments. Outside them toml++ 3.3
+// (Debian 12) asks its is_non_ascii_horizontal_whitespace(), which reaches
+// __builtin_unreachable() for most code points U+00A1..U+0499 (found by fuzz_case: a '·'
+// after a value, undefined behaviour). Such text is a syntax error either way: it is reported
+// here, with its line, before toml++ sees it.
+void reject_non_ascii_outside_strings(std::string_view text, const std::string& origin) {
+  int line = 1;
+  std::size_t i = 0;
+  const auto starts = [&](std::string_view token) { return text.substr(i, token.size()) == token; };
+  while (i < text.size()) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      ++i;
+    } else if (c == '#') {
+      while (i < text.size() && text[i] != '\n') ++i;
+    } else if (starts("\"\"\"") || starts("'''")) {
+      const std::string_view close = text.substr(i, 3);
+      i += 3;
+      while (i < text.size() && !starts(close)) {
+        if (close[0] == '"' && text[i] == '\\') ++i;  // an escape, e.g. \"
+        if (i < text.size() && text[i] == '\n') ++line;
+        ++i;
+      }
+      while (i < text.size() && text[i] == close[0]) ++i;  // up to two quotes end the content
+    } else if (c == '"' || c == '\'') {
+      ++i;
+      while (i < text.size() && text[i] != c && text[i] != '\n') {
+        if (c == '"' && text[i] == '\\') ++i;
+        ++i;
+      }
+      if (i < text.size() && text[i] == c) ++i;
+    } else if (static_cast<unsigned char>(c) >= 0x80) {
+      throw InputError({origin, line}, "", "",
+                       "TOML syntax error: a non-ASCII character outside a string or comment",
+                       "TOML 1.0 (keys and values are ASCII unless quoted), see https://toml.io");
+    } else {
+      ++i;
+    }
+  }
+}
+
+}  // namespace
+
 toml::table parse_toml_text(std::string_view text, const std::string& origin) {
+  reject_non_ascii_outside_strings(text, origin);
   try {
     return toml::parse(text, origin);
   } catch (const toml::parse_error& error) {

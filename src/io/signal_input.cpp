@@ -185,8 +185,24 @@ void scan_mat(const std::string& path, std::vector<std::string>* vectors,
               std::map<std::string, double>* scalars) {
   MatFile mat = open_mat(path);
   std::vector<std::string> scalar_names;
+  std::error_code size_error;
+  const double file_bytes = static_cast<double>(std::filesystem::file_size(path, size_error));
   while (MatVar info{Mat_VarReadNextInfo(mat.get())}) {
     if (info->name == nullptr || !is_real_numeric(*info)) continue;
+    // Bounded before reading (fuzz_signal_mat: a flipped bit in a header declared 2 GB, which
+    // libmatio allocated): the data must fit in the file, or in 1032 x the file when compressed
+    // (deflate's largest ratio).
+    double declared = static_cast<double>(Mat_SizeOfClass(info->class_type));
+    for (int d = 0; d < info->rank; ++d) declared *= static_cast<double>(info->dims[d]);
+    const double room =
+        info->compression == MAT_COMPRESSION_NONE ? file_bytes : 1032.0 * file_bytes;
+    if (!size_error && declared > room) {
+      fail(path, "signal", info->name,
+           fmt::format("the variable declares {:.4g} bytes of data, more than the {:.0f}-byte file "
+                       "can hold: the file is damaged",
+                       declared, file_bytes),
+           "an undamaged .mat file");
+    }
     if (vectors != nullptr && is_vector(*info)) vectors->emplace_back(info->name);
     if (element_count(*info) == 1) scalar_names.emplace_back(info->name);
   }

@@ -73,6 +73,14 @@ std::string defect_error(const std::string& defects, surface::DefectSet* out = n
   return {};
 }
 
+// A small valid case whose strings hold non-ASCII text.
+std::string spring_case_text_for_fuzz() {
+  return "[simulation]\nduration = \"0.01 s\"\nsample_rate = \"10 kHz\"\n[[body]]\n"
+         "name = \"mass\"\ndofs = [\"x\"]\nmass = \"1 kg\"\n[body.initial]\nx = \"1 µm\"\n"
+         "[[connector]]\ntype = \"spring_damper\"\nname = 'spring'\n"
+         "between = [\"mass\", \"ground\"]\ndofs = [\"x\"]\nstiffness = \"1e4 N/m\"\n";
+}
+
 // Finding 14: [0, 0] with 1 um added up to [0] with 2 um; a repeated index is now an error.
 TEST(HostileFindings, OffSizedDuplicateIndexIsAnError) {
   const std::string m =
@@ -525,6 +533,26 @@ TEST(HostileFindings, ContactPlausibilityOverGeneratedLoads) {
       EXPECT_NE(m.find("Hertz pressure of the contact"), std::string::npos) << m;
     }
   }
+}
+
+// Findings of the fuzz targets (docs/fuzzing.md), each on the input libFuzzer wrote.
+TEST(HostileFindings, FuzzFindingsAreInputErrors) {
+  const std::string data = std::string(test::source_dir()) + "/tests/io/data/";
+  // fuzz_case: a '·' outside a string reached __builtin_unreachable() in toml++ (UBSan).
+  try {
+    (void)config::read_case(data + "fuzz_case_non_ascii.toml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("non-ASCII character outside a string"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(e.where().line, 32);
+  }
+  // The same characters inside strings and comments stay valid ("µm", "§6.2").
+  EXPECT_NO_THROW((void)config::read_case_text(
+      "# §6.2 · µ\n" + spring_case_text_for_fuzz() + "# end ·\n", "ok.toml"));
+  // fuzz_signal_mat: a header declaring 2 GB made libmatio allocate it (out of memory).
+  const std::string m = signal_error(data + "fuzz_mat_declares_2gb.mat", "X097_DE_time");
+  EXPECT_NE(m.find("more than the 784-byte file can hold"), std::string::npos) << m;
 }
 
 }  // namespace
