@@ -35,4 +35,11 @@ run_suite release build-release -DCMAKE_BUILD_TYPE=Release -DRACEWAY_BUILD_BENCH
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   run_suite sanitizers build-asan -DCMAKE_BUILD_TYPE=Debug -DRACEWAY_SANITIZE=ON \
   -DRACEWAY_BUILD_BENCHMARKS=ON -DCMAKE_CXX_FLAGS="-O1"
-echo "== all test suites passed (release, sanitizers) in $SECONDS s"
+# Fuzz smoke (docs/fuzzing.md): each libFuzzer target briefly over its seed corpus, ~20 s in all.
+if command -v clang++ > /dev/null; then
+  echo "== fuzz smoke: 6 targets x 3 s (build-fuzz)"
+  bash scripts/fuzz.sh all 3 || { echo "== fuzz smoke FAILED"; exit 1; }
+else
+  echo "== fuzz smoke skipped: clang++ not found (bash scripts/setup.sh installs it)"
+fi
+echo "== all test suites passed (release, sanitizers, fuzz smoke) in $SECONDS s"

@@ -10,8 +10,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <string_view>
 
@@ -174,7 +176,55 @@ std::vector<double> to_doubles(const matvar_t& var) {
   return out;
 }
 
+// Level-5 MAT files (MathWorks, "MAT-File Format", ch. 1): a 128-byte header, then data elements,
+// each an 8-byte tag (type, byte count) or a 4-byte small element (count in the upper 16 bits).
+// libmatio allocates what a tag declares before reading it (fuzz_signal_mat: 2 and 5 GB from a
+// 600-byte file), so every top-level element, and every subelement of an uncompressed matrix,
+// must fit in what encloses it. Compressed elements are bounded by the variable-size check of
+// scan_mat.
+void check_mat_elements(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.size() < 128 || bytes.compare(124, 2, std::string("\x00\x01", 2)) != 0) return;
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, bytes.data() + at, 4);
+    return v;
+  };
+  const auto damaged = [&](std::size_t at, std::uint64_t declared, std::uint64_t room) {
+    fail(path, "file", path,
+         fmt::format("damaged .mat file: the element at byte {} declares {} bytes, {} remain", at,
+                     declared, room),
+         "an undamaged MATLAB .mat file");
+  };
+  constexpr std::uint32_t mi_matrix = 14;
+  std::size_t at = 128;
+  while (at + 8 <= bytes.size()) {
+    const std::uint32_t type = u32(at);
+    const std::uint64_t size = u32(at + 4);
+    const std::uint64_t room = bytes.size() - at - 8;
+    if (size > room) damaged(at, size, room);
+    if (type == mi_matrix) {
+      std::size_t sub = at + 8;
+      const std::size_t end = at + 8 + static_cast<std::size_t>(size);
+      while (sub + 4 <= end) {
+        const std::uint32_t word = u32(sub);
+        if ((word >> 16) != 0) {  // small element: 4 bytes of data in the tag's second half
+          sub += 8;
+          continue;
+        }
+        if (sub + 8 > end) break;
+        const std::uint64_t n = u32(sub + 4);
+        if (n > end - sub - 8) damaged(sub, n, end - sub - 8);
+        sub += 8 + static_cast<std::size_t>((n + 7) / 8 * 8);
+      }
+    }
+    at += 8 + static_cast<std::size_t>(type == mi_matrix ? (size + 7) / 8 * 8 : size);
+  }
+}
+
 MatFile open_mat(const std::string& path) {
+  check_mat_elements(path);
   MatFile mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
   if (!mat) fail(path, "file", path, "cannot read as a MATLAB .mat file (damaged or unsupported)");
   return mat;

@@ -553,6 +553,11 @@ TEST(HostileFindings, FuzzFindingsAreInputErrors) {
   // fuzz_signal_mat: a header declaring 2 GB made libmatio allocate it (out of memory).
   const std::string m = signal_error(data + "fuzz_mat_declares_2gb.mat", "X097_DE_time");
   EXPECT_NE(m.find("more than the 784-byte file can hold"), std::string::npos) << m;
+  // ... and one whose matrix element runs past the end of the file (5 GB allocated).
+  const std::string overrun = signal_error(data + "fuzz_mat_element_overruns.mat", "x");
+  EXPECT_NE(overrun.find("damaged .mat file: the element at byte 128 declares 560 bytes"),
+            std::string::npos)
+      << overrun;
 }
 
 }  // namespace
