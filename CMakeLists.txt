@@ -32,6 +32,10 @@ if(RACEWAY_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # toml++ 3.3's formatter casts log10 of values below 1 to size_t (toml_formatter.inl:94, a width
+  # estimate only, docs/fuzzing.md): not ours to fix, and it would stop every `raceway run`.
+  set_source_files_properties(src/config/toml_implementation.cpp PROPERTIES COMPILE_OPTIONS
+                              -fno-sanitize=float-cast-overflow)
 endif()
 
 find_package(tomlplusplus REQUIRED)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Run one libFuzzer target (or all) for a given time (docs/fuzzing.md):
 #   scripts/fuzz.sh TARGET SECONDS     TARGET: case, sweep, signal_csv, signal_mat, signal_h5,
-#                                      units, or all (SECONDS each)
+#                                      units, or all (SECONDS each; 0 = replay the corpus only)
 # Builds the targets with clang in build-fuzz/ (-DRACEWAY_FUZZ=ON: ASan + UBSan + libFuzzer), seeds
 # build-fuzz/corpus/TARGET from examples/ and tests/ (small generated .mat/.h5/.csv records too),
 # and runs TARGET over that corpus; what it finds goes to build-fuzz/findings/TARGET/ and the
@@ -74,7 +74,10 @@ run_one() {  # target seconds
   mkdir -p "$findings"
   local log=$dir/fuzz_$name.log
   # -rss_limit_mb: a parser must not need GBs for a small input (issue 17: bounds before work).
-  if "$dir/fuzz/fuzz_$name" "$corpus" -max_total_time="$time" -max_len=8192 -timeout=10 \
+  # SECONDS = 0: replay the corpus only (no mutation).
+  local length=(-max_total_time="$time")
+  if [ "$time" = 0 ]; then length=(-runs=0); fi
+  if "$dir/fuzz/fuzz_$name" "$corpus" "${length[@]}" -max_len=8192 -timeout=10 \
     -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1; then
     local runs
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
