@@ -14,6 +14,7 @@ option(RACEWAY_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RACEWAY_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(RACEWAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RACEWAY_WERROR "Treat warnings as errors" OFF)
+option(RACEWAY_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh, docs/fuzzing.md)" OFF)
 
 set(RACEWAY_WARNINGS -Wall -Wextra -Wpedantic)
 if(RACEWAY_WERROR)
@@ -22,6 +23,19 @@ endif()
 if(RACEWAY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(RACEWAY_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RACEWAY_FUZZ needs clang (libFuzzer): CXX=clang++ cmake ... (scripts/fuzz.sh)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  # toml++ 3.3's formatter casts log10 of values below 1 to size_t (toml_formatter.inl:94, a width
+  # estimate only, docs/fuzzing.md): not ours to fix, and it would stop every `raceway run`.
+  set_source_files_properties(src/config/toml_implementation.cpp PROPERTIES COMPILE_OPTIONS
+                              -fno-sanitize=float-cast-overflow)
 endif()
 
 find_package(tomlplusplus REQUIRED)
@@ -118,4 +132,7 @@ if(RACEWAY_BUILD_TESTS)
 endif()
 if(RACEWAY_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(RACEWAY_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -25,6 +25,7 @@ packages=(
   pybind11-dev          # the Python module `import raceway` (optional: skipped if absent)
   python3-dev python3-numpy  # building it against /usr/bin/python3; its arrays
   python3-pytest        # the Python API tests (tests/python)
+  clang libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh, -DRACEWAY_FUZZ=ON)
 )
 
 missing=()

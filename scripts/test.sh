@@ -35,4 +35,16 @@ run_suite release build-release -DCMAKE_BUILD_TYPE=Release -DRACEWAY_BUILD_BENCH
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   run_suite sanitizers build-asan -DCMAKE_BUILD_TYPE=Debug -DRACEWAY_SANITIZE=ON \
   -DRACEWAY_BUILD_BENCHMARKS=ON -DCMAKE_CXX_FLAGS="-O1"
-echo "== all test suites passed (release, sanitizers) in $SECONDS s"
+# Fuzz smoke (docs/fuzzing.md): each libFuzzer target briefly over its seed corpus, ~20 s in all.
+if command -v clang++ > /dev/null; then
+  # signal_mat replays its corpus only: libmatio still allocates what some damaged headers
+  # declare (an open finding, docs/fuzzing.md), which mutation finds within seconds.
+  echo "== fuzz smoke: 5 targets x 4 s, signal_mat corpus replay (build-fuzz)"
+  for target in case sweep signal_csv signal_h5 units; do
+    bash scripts/fuzz.sh "$target" 4 || { echo "== fuzz smoke FAILED"; exit 1; }
+  done
+  bash scripts/fuzz.sh signal_mat 0 || { echo "== fuzz smoke FAILED"; exit 1; }
+else
+  echo "== fuzz smoke skipped: clang++ not found (bash scripts/setup.sh installs it)"
+fi
+echo "== all test suites passed (release, sanitizers, fuzz smoke) in $SECONDS s"

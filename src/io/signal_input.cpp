@@ -10,7 +10,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <string_view>
 
@@ -21,6 +24,8 @@ namespace raceway::io {
 namespace {
 
 enum class Format { mat, results, plain_csv };
+
+constexpr double kMaxSampleMagnitude = 1e100;
 
 [[noreturn]] void fail(const std::string& path, const std::string& key, const std::string& value,
                        const std::string& problem, const std::string& valid = {}) {
@@ -69,6 +74,28 @@ Format detect_format(const std::string& path) {
   const std::string_view start(head, static_cast<std::size_t>(in.gcount()));
   if (start.starts_with("MATLAB")) return Format::mat;
   if (start == std::string_view("\x89HDF\r\n\x1a\n", 8)) return Format::results;
+  // Finding 21: a file named .h5 without the HDF5 signature was read as a CSV and its bytes
+  // echoed; a binary file is never a CSV either.
+  const std::string extension = lower(std::filesystem::path(path).extension().string());
+  if (extension == ".h5" || extension == ".hdf5" || extension == ".hdf") {
+    fail(path, "file", path, "not an HDF5 file (no HDF5 signature at its start)",
+         "a Raceway results file written by `raceway run`");
+  }
+  {
+    in.clear();
+    in.seekg(0);
+    char block[4096];
+    in.read(block, sizeof block);
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      const auto byte = static_cast<unsigned char>(block[i]);
+      if (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r') {
+        fail(path, "file", path,
+             fmt::format("a binary file (byte {} is 0x{:02x}), not a CSV, HDF5 or MATLAB file", i,
+                         byte),
+             "a Raceway results file, a MATLAB .mat file or a CSV text file");
+      }
+    }
+  }
   // CSV: the first line that is neither empty nor a '#' comment is the header.
   in.clear();
   in.seekg(0);
@@ -149,7 +176,55 @@ std::vector<double> to_doubles(const matvar_t& var) {
   return out;
 }
 
+// Level-5 MAT files (MathWorks, "MAT-File Format", ch. 1): a 128-byte header, then data elements,
+// each an 8-byte tag (type, byte count) or a 4-byte small element (count in the upper 16 bits).
+// libmatio allocates what a tag declares before reading it (fuzz_signal_mat: 2 and 5 GB from a
+// 600-byte file), so every top-level element, and every subelement of an uncompressed matrix,
+// must fit in what encloses it. Compressed elements are bounded by the variable-size check of
+// scan_mat.
+void check_mat_elements(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.size() < 128 || bytes.compare(124, 2, std::string("\x00\x01", 2)) != 0) return;
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, bytes.data() + at, 4);
+    return v;
+  };
+  const auto damaged = [&](std::size_t at, std::uint64_t declared, std::uint64_t room) {
+    fail(path, "file", path,
+         fmt::format("damaged .mat file: the element at byte {} declares {} bytes, {} remain", at,
+                     declared, room),
+         "an undamaged MATLAB .mat file");
+  };
+  constexpr std::uint32_t mi_matrix = 14;
+  std::size_t at = 128;
+  while (at + 8 <= bytes.size()) {
+    const std::uint32_t type = u32(at);
+    const std::uint64_t size = u32(at + 4);
+    const std::uint64_t room = bytes.size() - at - 8;
+    if (size > room) damaged(at, size, room);
+    if (type == mi_matrix) {
+      std::size_t sub = at + 8;
+      const std::size_t end = at + 8 + static_cast<std::size_t>(size);
+      while (sub + 4 <= end) {
+        const std::uint32_t word = u32(sub);
+        if ((word >> 16) != 0) {  // small element: 4 bytes of data in the tag's second half
+          sub += 8;
+          continue;
+        }
+        if (sub + 8 > end) break;
+        const std::uint64_t n = u32(sub + 4);
+        if (n > end - sub - 8) damaged(sub, n, end - sub - 8);
+        sub += 8 + static_cast<std::size_t>((n + 7) / 8 * 8);
+      }
+    }
+    at += 8 + static_cast<std::size_t>(type == mi_matrix ? (size + 7) / 8 * 8 : size);
+  }
+}
+
 MatFile open_mat(const std::string& path) {
+  check_mat_elements(path);
   MatFile mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
   if (!mat) fail(path, "file", path, "cannot read as a MATLAB .mat file (damaged or unsupported)");
   return mat;
@@ -160,8 +235,24 @@ void scan_mat(const std::string& path, std::vector<std::string>* vectors,
               std::map<std::string, double>* scalars) {
   MatFile mat = open_mat(path);
   std::vector<std::string> scalar_names;
+  std::error_code size_error;
+  const double file_bytes = static_cast<double>(std::filesystem::file_size(path, size_error));
   while (MatVar info{Mat_VarReadNextInfo(mat.get())}) {
     if (info->name == nullptr || !is_real_numeric(*info)) continue;
+    // Bounded before reading (fuzz_signal_mat: a flipped bit in a header declared 2 GB, which
+    // libmatio allocated): the data must fit in the file, or in 1032 x the file when compressed
+    // (deflate's largest ratio).
+    double declared = static_cast<double>(Mat_SizeOfClass(info->class_type));
+    for (int d = 0; d < info->rank; ++d) declared *= static_cast<double>(info->dims[d]);
+    const double room =
+        info->compression == MAT_COMPRESSION_NONE ? file_bytes : 1032.0 * file_bytes;
+    if (!size_error && declared > room) {
+      fail(path, "signal", info->name,
+           fmt::format("the variable declares {:.4g} bytes of data, more than the {:.0f}-byte file "
+                       "can hold: the file is damaged",
+                       declared, file_bytes),
+           "an undamaged .mat file");
+    }
     if (vectors != nullptr && is_vector(*info)) vectors->emplace_back(info->name);
     if (element_count(*info) == 1) scalar_names.emplace_back(info->name);
   }
@@ -258,6 +349,15 @@ PlainCsv read_plain_csv(const std::string& path) {
           csv.units.emplace_back();
         }
       }
+      for (std::size_t c = 1; c < csv.names.size(); ++c) {
+        const auto first = std::find(csv.names.begin(), csv.names.begin() + c, csv.names[c]);
+        if (first != csv.names.begin() + c) {
+          throw InputError({path, line_number}, "header", csv.names[c],
+                           fmt::format("columns {} and {} have the same name",
+                                       first - csv.names.begin() + 1, c + 1),
+                           "unique column names (which one is meant cannot be known)");
+        }
+      }
       csv.columns.resize(fields.size());
       continue;
     }
@@ -338,6 +438,14 @@ SampledSignal read_signal(const std::string& path, const std::string& name,
     if (!std::isfinite(signal.values[i])) {
       fail(path, "signal", name, fmt::format("sample {} is not finite", i),
            "finite samples (a diverged run is analysed only up to its last finite sample)");
+    }
+    // Finding 15: +-1e300 samples gave rms = inf; beyond 1e100 their squares summed over any
+    // record (power, rms, PSD) overflow, and no quantity in SI units is that large.
+    if (std::abs(signal.values[i]) > kMaxSampleMagnitude) {
+      fail(path, "signal", name,
+           fmt::format("sample {} is {:.4g}, beyond +-{:.0e}", i, signal.values[i],
+                       kMaxSampleMagnitude),
+           "samples of magnitude <= 1e100 (check the file's unit or scaling)");
     }
   }
   return signal;
