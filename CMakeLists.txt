@@ -67,7 +67,8 @@ add_library(raceway STATIC ${RACEWAY_LIBRARY_SOURCES} ${CMAKE_CURRENT_BINARY_DIR
 # config/ sources are toml++-heavy text readers, each large enough to be a batch of its own.
 file(GLOB RACEWAY_CONFIG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/config/*.cpp)
 set_source_files_properties(
-  ${RACEWAY_CONFIG_SOURCES} src/io/results_file.cpp src/io/signal_input.cpp
+  ${RACEWAY_CONFIG_SOURCES} src/io/results_file.cpp src/io/signal_input.cpp src/io/mat_signal.cpp
+  src/io/audio_signal.cpp src/io/uff_signal.cpp
   src/analysis/results_labelling.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(raceway PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -78,6 +79,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/hdf5.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/sundials.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/fftw3.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/matio.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/sndfile.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/mpi.cmake)
 
 file(GLOB RACEWAY_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/app/*.cpp)

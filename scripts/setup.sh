@@ -14,6 +14,8 @@ packages=(
   libsundials-dev       # time integration (ARKODE, CVODE)
   libfftw3-dev          # FFT (random base excitation from a PSD)
   libmatio-dev          # MATLAB .mat input for `raceway analyze` (measured data)
+  libsndfile1-dev       # WAV/FLAC input for `raceway analyze` (recorder exports)
+  sox                   # tests: WAV/FLAC files written by another tool than the reader
   libopenmpi-dev openmpi-bin  # `mpirun -np N raceway sweep` (optional: built without it if absent)
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev      # benchmarks

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "raceway/analysis/stored_frequencies.hpp"
 #include "raceway/config/catalogue.hpp"
@@ -21,18 +23,53 @@ double parse_option_quantity(const std::string& text, units::Dimension dimension
   }
 }
 
+std::optional<double> speed_field_hz(const std::string& speed, const io::SampledSignal& input,
+                                     const std::string& speed_unit) {
+  const auto field = input.scalars.find(speed);
+  if (speed.empty() || field == input.scalars.end()) return std::nullopt;
+  // A scalar of the file (MFPT's bearing.rate, CWRU's X105RPM): its unit from --speed-unit.
+  std::string unit = speed_unit;
+  if (unit.empty() && speed.size() >= 3 && speed.ends_with("RPM")) unit = "rpm";
+  if (unit.empty()) {
+    throw InputError(command_line, "--speed", speed,
+                     fmt::format("the field's value {} has no unit", field->second),
+                     "--speed-unit rpm, Hz (rev/s) or rad/s");
+  }
+  return field->second *
+         parse_option_quantity("1 " + unit, units::Dimension::angular_speed, "--speed-unit") /
+         (2.0 * units::pi);
+}
+
 analysis::BearingAtSpeed named_bearing_at_speed(const std::string& bearing,
                                                 const std::string& speed,
-                                                const io::SampledSignal& input) {
+                                                const io::SampledSignal& input,
+                                                const std::string& speed_unit) {
   analysis::BearingAtSpeed b{config::resolve_bearing(bearing), 0.0};
-  if (!speed.empty()) {
+  if (const auto from_field = speed_field_hz(speed, input, speed_unit)) {
+    b.shaft_hz = *from_field;
+  } else if (!speed.empty()) {
     b.shaft_hz = parse_option_quantity(speed, units::Dimension::angular_speed, "--speed") /
                  (2.0 * units::pi);
   } else if (const auto from_file = analysis::shaft_speed_from_file(input)) {
     b.shaft_hz = *from_file;
   } else {
+    std::vector<std::string> rpm;
+    for (const auto& [key, value] : input.scalars) {
+      if (key.size() >= 3 && key.ends_with("RPM")) rpm.push_back(key);
+    }
+    if (rpm.size() > 1) {
+      std::string names;
+      for (const auto& n : rpm) names += (names.empty() ? "" : ", ") + n;
+      throw InputError(
+          command_line, "--speed", "",
+          fmt::format("the file has {} speed variables ({}): which one is meant is "
+                      "not clear",
+                      rpm.size(), names),
+          fmt::format("--speed {} (or another of them), or --speed \"1797 rpm\"", rpm.front()));
+    }
     throw InputError(command_line, "--speed", "", "no shaft speed given and none in the file",
-                     "--speed with a unit, e.g. \"1797 rpm\", or a file with one *RPM variable");
+                     "--speed with a unit, e.g. \"1797 rpm\", a .mat scalar field with "
+                     "--speed-unit, or a file with one *RPM variable");
   }
   if (!(b.shaft_hz > 0.0) || !std::isfinite(b.shaft_hz)) {
     throw InputError(command_line, "--speed", "\"" + speed + "\"", "not a positive speed",

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,13 +21,20 @@ inline const SourceLocation command_line{"<command line>", 0};
 double parse_option_quantity(const std::string& text, units::Dimension dimension,
                              const std::string& option_name);
 
+/// The shaft speed [Hz] of a --speed that names a scalar of the file (input.scalars), in
+/// `speed_unit` (rpm for a *RPM name); nullopt when `speed` names none. InputError without a unit.
+std::optional<double> speed_field_hz(const std::string& speed, const io::SampledSignal& input,
+                                     const std::string& speed_unit);
+
 /// A named bearing at a shaft speed for fault-family frequencies (`analyze`, `diagnose`):
-/// `bearing` a catalogue name or bearing TOML file, the speed from `speed` (e.g. "1797 rpm")
-/// or else the file's one *RPM variable. InputError naming --speed when there is none or it is
-/// not a finite positive speed.
+/// `bearing` a catalogue name or bearing TOML file, the speed from `speed` (e.g. "1797 rpm", or
+/// a .mat scalar field read into input.scalars, in `speed_unit`, rpm for a *RPM name) or else
+/// the file's one *RPM variable. InputError naming --speed when there is none, when the file
+/// has several *RPM variables, or when it is not a finite positive speed.
 analysis::BearingAtSpeed named_bearing_at_speed(const std::string& bearing,
                                                 const std::string& speed,
-                                                const io::SampledSignal& input);
+                                                const io::SampledSignal& input,
+                                                const std::string& speed_unit = {});
 
 /// --band LO HI (two frequencies with units) for a record sampled at fs [Hz]: InputError naming
 /// --band unless 0 <= LO < HI <= fs/2.

@@ -24,14 +24,13 @@
 #include "raceway/io/signal_input.hpp"
 #include "raceway/signal/spectrum.hpp"
 #include "raceway/signal/statistics.hpp"
+#include "signal_options.hpp"
 
 namespace raceway::app {
 namespace {
 
 struct Options {
-  std::string file;
-  std::string signal_name;
-  std::string sample_rate;
+  SignalOptions input;  ///< FILE, --signal, --column, --sample-rate, … (signal_options.hpp)
   bool spectrum = false;
   bool psd = false;
   bool envelope = false;
@@ -133,12 +132,12 @@ void check_segment_length(const Options& o, std::size_t samples) {
 // --speed-unit), else a constant --speed or the file's *RPM scalar.
 std::vector<double> order_speed(const Options& o, const io::SampledSignal& input) {
   if (!o.speed_signal.empty()) {
-    auto speed = io::read_signal(o.file, o.speed_signal, input.sample_rate);
+    auto speed = io::read_signal(o.input.file, o.speed_signal, input.sample_rate);
     apply_window(o, speed);
     const std::string unit = o.speed_unit.empty() ? speed.unit : o.speed_unit;
     if (unit.empty()) {
-      throw InputError({o.file, 0}, "--speed-signal", o.speed_signal, "the file gives no unit",
-                       "--speed-unit, e.g. rpm, rad/s or Hz (rev/s)");
+      throw InputError({o.input.file, 0}, "--speed-signal", o.speed_signal,
+                       "the file gives no unit", "--speed-unit, e.g. rpm, rad/s or Hz (rev/s)");
     }
     const double to_hz =
         parse_option_quantity("1 " + unit, units::Dimension::angular_speed, "--speed-unit") /
@@ -148,7 +147,9 @@ std::vector<double> order_speed(const Options& o, const io::SampledSignal& input
     return speed_hz;
   }
   double constant = 0.0;
-  if (!o.speed.empty()) {
+  if (const auto from_field = speed_field_hz(o.speed, input, o.speed_unit)) {
+    constant = *from_field;
+  } else if (!o.speed.empty()) {
     constant = parse_option_quantity(o.speed, units::Dimension::angular_speed, "--speed") /
                (2.0 * units::pi);
   } else if (const auto from_file = analysis::shaft_speed_from_file(input)) {
@@ -190,7 +191,7 @@ void run_orders(const Options& o, const io::SampledSignal& input) {
                                   .window = window_option(o).value_or(signal::Window::flattop)},
                                  o.peak_count, bearing, o.tolerance);
   } catch (const std::invalid_argument& error) {
-    throw InputError({o.file, 0}, "--signal", o.signal_name, error.what(),
+    throw InputError({o.input.file, 0}, "--signal", o.input.signal, error.what(),
                      "a positive shaft speed and a record of >= 2 revolutions");
   }
   const signal::OrderSpectrum& orders = result.orders;
@@ -204,8 +205,8 @@ void run_orders(const Options& o, const io::SampledSignal& input) {
     }
   }
   if (o.json) {
-    nlohmann::json j = {{"file", o.file},
-                        {"signal", o.signal_name},
+    nlohmann::json j = {{"file", o.input.file},
+                        {"signal", o.input.signal},
                         {"unit", input.unit},
                         {"sample_rate", input.sample_rate},
                         {"samples", input.values.size()},
@@ -227,8 +228,8 @@ void run_orders(const Options& o, const io::SampledSignal& input) {
     return;
   }
   fmt::print("{} / {}: {} samples at {:.6g} Hz, orders over {} revolutions (resolution {:.4g})\n",
-             o.file, o.signal_name, input.values.size(), input.sample_rate, orders.revolutions,
-             orders.spectrum.resolution);
+             o.input.file, o.input.signal, input.values.size(), input.sample_rate,
+             orders.revolutions, orders.spectrum.resolution);
   fmt::print("{:>10} {:>16}  {}\n", "order", "amplitude", "label");
   for (const auto& p : result.peaks)
     fmt::print("{:>10.4f} {:>16.6g}  {}\n", p.frequency, p.amplitude, p.label);
@@ -251,7 +252,7 @@ std::optional<analysis::BearingAtSpeed> label_bearing(const Options& o,
     }
     return own;
   }
-  return named_bearing_at_speed(o.bearing, o.speed, input);
+  return named_bearing_at_speed(o.bearing, o.speed, input, o.speed_unit);
 }
 
 // The spectrum settings of the options; --band checked against Nyquist.
@@ -270,7 +271,7 @@ analysis::SpectrumSettings spectrum_settings(const Options& o, analysis::Spectru
 // --stats without --json: the statistics as a table.
 void print_statistics(const Options& o, const signal::SignalStatistics& s, double fs,
                       const std::string& unit) {
-  fmt::print("{} / {}: {} samples at {:.6g} Hz\n", o.file, o.signal_name, s.count, fs);
+  fmt::print("{} / {}: {} samples at {:.6g} Hz\n", o.input.file, o.input.signal, s.count, fs);
   const auto row = [&](const char* label, double value, const std::string& u) {
     fmt::print("{:<22} {:>14.6g} {}\n", label, value, u);
   };
@@ -285,17 +286,14 @@ void print_statistics(const Options& o, const signal::SignalStatistics& s, doubl
   row("beyond 3 sigma", 100.0 * s.share_beyond_3_sigma, "% (0.27 % for Gaussian)");
 }
 
-void run(const Options& o) {
+void run(Options o) {
   // Input.
-  std::optional<double> rate;
-  if (!o.sample_rate.empty()) {
-    rate = parse_option_quantity(o.sample_rate, units::Dimension::frequency, "--sample-rate");
-    if (!(*rate > 0.0)) {
-      throw InputError(command_line, "--sample-rate", "\"" + o.sample_rate + "\"", "not positive",
-                       "a sample rate > 0, e.g. \"12 kHz\"");
-    }
+  if (o.input.list) {
+    print_signal_list(o.input, o.json);
+    return;
   }
-  io::SampledSignal input = io::read_signal(o.file, o.signal_name, rate);
+  io::SampledSignal input = read_signal_options(o.input, o.speed);
+  if (o.input.signal.empty()) o.input.signal = input.name;  // --column: the name read
   apply_window(o, input);
   const double fs = input.sample_rate;
   // Column headers carry the unit when the file gives one (.mat files do not).
@@ -327,8 +325,8 @@ void run(const Options& o) {
   }
   const auto bearing = label_bearing(o, input);
 
-  nlohmann::json j = {{"file", o.file},
-                      {"signal", o.signal_name},
+  nlohmann::json j = {{"file", o.input.file},
+                      {"signal", o.input.signal},
                       {"unit", input.unit},
                       {"sample_rate", fs},
                       {"samples", input.values.size()},
@@ -361,7 +359,7 @@ void run(const Options& o) {
   try {
     result = analysis::analyse_spectrum(input.values, fs, settings);
   } catch (const std::invalid_argument& error) {
-    throw InputError({o.file, 0}, "--signal", o.signal_name, error.what(),
+    throw InputError({o.input.file, 0}, "--signal", o.input.signal, error.what(),
                      "a longer record or other analysis options");
   }
   const signal::Spectrum& spectrum = result.spectrum;
@@ -459,8 +457,9 @@ void run(const Options& o) {
     print_json(j);
     return;
   }
-  fmt::print("{} / {}: {} samples at {:.6g} Hz, {} (resolution {:.4g} Hz)\n", o.file, o.signal_name,
-             input.values.size(), fs, analysis::analysis_name(kind), spectrum.resolution);
+  fmt::print("{} / {}: {} samples at {:.6g} Hz, {} (resolution {:.4g} Hz)\n", o.input.file,
+             o.input.signal, input.values.size(), fs, analysis::analysis_name(kind),
+             spectrum.resolution);
   if (const auto& envelope = result.envelope) {
     fmt::print("band {:.1f} - {:.1f} Hz ({}{})\n", envelope->band.low, envelope->band.high,
                envelope->automatic ? "fast kurtogram, spectral kurtosis " : "given",
@@ -495,11 +494,7 @@ void add_analyze_command(CLI::App& app) {
       app.add_subcommand("analyze",
                          "Spectrum, PSD, envelope, spectrogram, order spectrum or statistics "
                          "of one signal, peaks labelled by the bearing's fault families");
-  cmd->add_option("FILE", o.file, "Raceway results (.h5/.csv), plain CSV or MATLAB .mat file")
-      ->required();
-  cmd->add_option("--signal", o.signal_name, "Signal (channel, column, variable) name")->required();
-  cmd->add_option("--sample-rate", o.sample_rate,
-                  "Sample rate, e.g. \"12 kHz\" (default: from the file's time column)");
+  add_signal_options(*cmd, o.input);
   cmd->add_option("--from", o.from,
                   "Analyse from this time on, e.g. \"0.5 s\" (time since the first sample)");
   cmd->add_option("--to", o.to, "Analyse up to this time, e.g. \"2 s\" (default: the end)");
@@ -513,7 +508,7 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_option("--speed-signal", o.speed_signal,
                   "Shaft speed signal in the same file, for --orders (every sample)");
   cmd->add_option("--speed-unit", o.speed_unit,
-                  "Unit of --speed-signal when the file gives none (rpm, rad/s, Hz)");
+                  "Unit of --speed-signal, or of a --speed field path (rpm, rad/s, Hz)");
   cmd->add_option("--samples-per-rev", o.samples_per_revolution,
                   "Angle-domain samples per revolution for --orders (default f_s / top speed)");
   auto* stft = cmd->add_flag("--spectrogram", o.spectrogram,
@@ -523,7 +518,8 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_option("--bearing", o.bearing, "Catalogue name or TOML file, for fault-family labels");
   cmd->add_option(
       "--speed", o.speed,
-      "Shaft (inner-ring) speed, e.g. \"1797 rpm\" (default: the file's *RPM variable)");
+      "Shaft (inner-ring) speed, e.g. \"1797 rpm\", or a .mat scalar field with --speed-unit "
+      "(default: the file's *RPM variable)");
   cmd->add_option("--window", o.window,
                   "rectangular, hann or flattop (default: flattop for --spectrum, else hann)");
   cmd->add_option("--segment-length", o.segment_length,
@@ -548,7 +544,7 @@ void add_analyze_command(CLI::App& app) {
   for (auto* other : {spectrum, psd, envelope, stats, stft}) orders->excludes(other);
   cmd->callback([] {
     // Never write over the file being analysed (issue 17 finding 8).
-    if (!o.output.empty()) io::check_output_path(o.output, io::OutputKind::text, {o.file});
+    if (!o.output.empty()) io::check_output_path(o.output, io::OutputKind::text, {o.input.file});
     run(o);
   });
 }

@@ -19,14 +19,14 @@
 #include "raceway/config/catalogue.hpp"
 #include "raceway/core/error.hpp"
 #include "raceway/io/signal_input.hpp"
+#include "signal_options.hpp"
 
 namespace raceway::app {
 namespace diagnose_detail {
 
 struct Options {
-  std::string file;
-  std::string signal_name;
-  std::string sample_rate;
+  SignalOptions input;  ///< FILE, --signal, --column, --sample-rate, … (signal_options.hpp)
+  std::string speed_unit;
   std::string bearing;
   std::string speed;
   double speed_tolerance = 0.02;
@@ -51,12 +51,12 @@ analysis::BearingAtSpeed diagnosed_bearing(const Options& o, const io::SampledSi
                      "--bearing with a catalogue name (raceway catalogue) or a bearing TOML "
                      "file; a Raceway results file of a run with a spinning bearing needs none");
   }
-  return named_bearing_at_speed(o.bearing, o.speed, input);
+  return named_bearing_at_speed(o.bearing, o.speed, input, o.speed_unit);
 }
 
 void print_text(const Options& o, const io::SampledSignal& input, const analysis::BearingAtSpeed& b,
                 const analysis::Diagnosis& d) {
-  fmt::print("{} / {}: {} samples at {:.6g} Hz ({:.3g} s)\n", o.file, o.signal_name,
+  fmt::print("{} / {}: {} samples at {:.6g} Hz ({:.3g} s)\n", o.input.file, o.input.signal,
              input.values.size(), input.sample_rate,
              static_cast<double>(input.values.size()) / input.sample_rate);
   fmt::print("{} at {:.4f} Hz nominal, {:.4f} Hz after the search (+-{:.3g} %)\n", b.bearing.name,
@@ -95,16 +95,13 @@ void print_text(const Options& o, const io::SampledSignal& input, const analysis
   }
 }
 
-void run(const Options& o) {
-  std::optional<double> rate;
-  if (!o.sample_rate.empty()) {
-    rate = parse_option_quantity(o.sample_rate, units::Dimension::frequency, "--sample-rate");
-    if (!(*rate > 0.0) || !std::isfinite(*rate)) {
-      throw InputError(command_line, "--sample-rate", "\"" + o.sample_rate + "\"", "not positive",
-                       "a sample rate > 0, e.g. \"12 kHz\"");
-    }
+void run(Options o) {
+  if (o.input.list) {
+    print_signal_list(o.input, o.json);
+    return;
   }
-  const io::SampledSignal input = io::read_signal(o.file, o.signal_name, rate);
+  const io::SampledSignal input = read_signal_options(o.input, o.speed);
+  if (o.input.signal.empty()) o.input.signal = input.name;  // --column: the name read
   const analysis::BearingAtSpeed bearing = diagnosed_bearing(o, input);
   analysis::DiagnosisOptions options;
   options.prewhiten = !o.no_prewhiten;
@@ -119,13 +116,13 @@ void run(const Options& o) {
   try {
     d = analysis::diagnose(input.values, fs, bearing, options);
   } catch (const std::invalid_argument& error) {
-    throw InputError({o.file, 0}, "--signal", o.signal_name, error.what(),
+    throw InputError({o.input.file, 0}, "--signal", o.input.signal, error.what(),
                      "a record of >= 512 samples and >= 4 shaft revolutions");
   }
   if (o.json) {
     nlohmann::json j = analysis::diagnosis_json(d);
-    j["file"] = o.file;
-    j["signal"] = o.signal_name;
+    j["file"] = o.input.file;
+    j["signal"] = o.input.signal;
     j["sample_rate"] = fs;
     j["samples"] = input.values.size();
     j["bearing"] = bearing.bearing.name;
@@ -146,16 +143,14 @@ void add_diagnose_command(CLI::App& app) {
       "diagnose",
       "Which bearing fault a record shows: harmonic-series evidence of every fault family in "
       "the squared envelope spectrum (pre-whitened), verdict outer/inner/element/cage/none");
-  cmd->add_option("FILE", o.file, "Raceway results (.h5/.csv), plain CSV or MATLAB .mat file")
-      ->required();
-  cmd->add_option("--signal", o.signal_name, "Signal (channel, column, variable) name")->required();
-  cmd->add_option("--sample-rate", o.sample_rate,
-                  "Sample rate, e.g. \"12 kHz\" (default: from the file's time column)");
+  add_signal_options(*cmd, o.input);
   cmd->add_option("--bearing", o.bearing,
                   "Catalogue name or bearing TOML file (default for a Raceway run: its bearing)");
   cmd->add_option("--speed", o.speed,
                   "Shaft (inner-ring) speed, e.g. \"1797 rpm\" (default: the file's *RPM "
                   "variable, or a run's recorded speed)");
+  cmd->add_option("--speed-unit", o.speed_unit,
+                  "Unit of a --speed field path (rpm, rad/s, Hz); a *RPM field needs none");
   cmd->add_option("--speed-tolerance", o.speed_tolerance,
                   "Relative search window of every fault frequency (slip), default 0.02")
       ->check(CLI::Range(0.0, 0.2));

@@ -1134,6 +1134,9 @@ ResultsData read_csv(const std::string& path) {
   int line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
+    // A UTF-8 byte-order mark (spreadsheet exports) is not part of the first line (issue 17
+    // finding 23).
+    if (line_number == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);
     std::string_view text = line;
     if (!text.empty() && text.front() == '#') {
       text.remove_prefix(1);
