@@ -210,6 +210,11 @@ void check_v5_complete(const std::string& path) {
     }
     position += 8 + bytes;
   }
+  if (position != size) {
+    fail(path, "file", fmt::format("{} bytes after the last variable", size - position),
+         "truncated: the file ends inside a variable's tag",
+         "the complete file (download or copy it again)");
+  }
 }
 
 // ----- paths
