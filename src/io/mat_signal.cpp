@@ -519,7 +519,8 @@ Resolved resolve(MatReader& reader, const std::string& key, const std::string& t
         matvar_t* f = Mat_VarGetStructFieldByName(var, step.name.c_str(), e);
         if (f == nullptr) {
           fail(file, key, text, fmt::format("no field '{}' in '{}'", step.name, at),
-               "the fields of " + at + ": " + joined(field_names(*var)));
+               "the fields of " + at + ": " + joined(field_names(*var)) +
+                   "; the numeric paths: " + numeric_paths(reader));
         }
         var = f;
         r.shown = at + "." + step.name;
