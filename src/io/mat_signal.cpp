@@ -355,6 +355,8 @@ class MatReader {
     return read_.emplace(name, std::move(var)).first->second.get();
   }
 
+  bool cached(const std::string& name) const { return read_.count(name) != 0; }
+  // Forget a variable read only for a listing; pointers into it become invalid.
   void release(const std::string& name) { read_.erase(name); }
 
   // Top-level real numeric scalars (e.g. CWRU's X105RPM).
@@ -432,12 +434,14 @@ std::vector<SignalListing> list_all(MatReader& reader) {
   std::vector<SignalListing> out;
   for (const auto& name : reader.names()) {
     if (out.size() >= kListLimit) break;
+    const bool was_cached = reader.cached(name);
     try {
       if (matvar_t* var = reader.variable(name)) walk(*var, name, "", out, 0);
     } catch (const InputError&) {
       // An unreadable variable is left out of the list; reading it names the problem.
     }
-    reader.release(name);
+    // Variables read before the listing stay (a path being resolved points into them).
+    if (!was_cached) reader.release(name);
   }
   return out;
 }
