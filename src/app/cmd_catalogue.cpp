@@ -1,6 +1,8 @@
 // `raceway catalogue [--json]`: the shipped bearings and their sources.
 #include <fmt/core.h>
 
+#include <string>
+
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "raceway/config/catalogue.hpp"
@@ -29,6 +31,7 @@ void add_catalogue_command(CLI::App& app) {
             {"outside_diameter", b.outside_diameter},
             {"width", b.width},
             {"source", b.source},
+            {"kinematics_only", b.kinematics_only},
         };
         if (geometry::is_ball_bearing(b.type)) {
           entry["inner_groove_curvature"] = b.inner_groove_curvature;
@@ -44,12 +47,19 @@ void add_catalogue_command(CLI::App& app) {
     fmt::print("{:<28} {:<22} {:>3} {:>9} {:>9} {:>7}  {}\n", "name", "type", "Z", "D [mm]",
                "d_m [mm]", "α [°]", "bore x OD x width [mm]");
     for (const auto& b : catalogue.entries()) {
-      fmt::print("{:<28} {:<22} {:>3} {:>9.3f} {:>9.3f} {:>7.1f}  {:g} x {:g} x {:g}\n", b.name,
+      const std::string envelope = b.bore > 0.0
+                                       ? fmt::format("{:g} x {:g} x {:g}", b.bore * 1e3,
+                                                     b.outside_diameter * 1e3, b.width * 1e3)
+                                       : std::string("-");
+      fmt::print("{:<28} {:<22} {:>3} {:>9.3f} {:>9.3f} {:>7.1f}  {}{}\n", b.name,
                  geometry::type_name(b.type), b.elements, b.element_diameter * 1e3,
-                 b.pitch_diameter * 1e3, b.contact_angle * 180.0 / units::pi, b.bore * 1e3,
-                 b.outside_diameter * 1e3, b.width * 1e3);
+                 b.pitch_diameter * 1e3, b.contact_angle * 180.0 / units::pi, envelope,
+                 b.kinematics_only ? "  (kinematics only)" : "");
     }
-    fmt::print("\nNames match case-insensitively; `raceway catalogue --json` gives the sources.\n");
+    fmt::print(
+        "\nNames match case-insensitively; `raceway catalogue --json` gives the sources.\n"
+        "Kinematics-only entries give fault frequencies and diagnosis; `static`, `run` and "
+        "`contact` need their curvatures.\n");
   });
 }
 

@@ -67,6 +67,13 @@ void add_contact_command(CLI::App& app) {
   cmd->add_flag("--json", o.json, "Print JSON (SI units)");
   cmd->callback([] {
     const auto bearing = config::resolve_bearing(o.bearing);
+    if (bearing.kinematics_only) {
+      throw InputError({"<command line>", 0}, "BEARING", "\"" + o.bearing + "\"",
+                       "a kinematics-only catalogue entry: no groove curvatures / roller length "
+                       "for a contact calculation",
+                       "a bearing with full geometry, or a TOML file with catalogue = \"" +
+                           bearing.name + "\" and the curvatures (or element_length)");
+    }
     const double load = parse_option_quantity(o.load, units::Dimension::force, "--load");
     if (!(load >= 0.0)) {
       throw InputError({"<command line>", 0}, "--load", "\"" + o.load + "\"",

@@ -167,6 +167,13 @@ BearingGeometry read_bearing(TableReader& table, const Catalogue& catalogue,
 
   b.name = table.optional_string("name").value_or(b.name);
   b.source = table.optional_string("source").value_or(b.source);
+  if (table.has("kinematics_only")) b.kinematics_only = table.boolean_or("kinematics_only", false);
+  // A kinematics-only catalogue entry completed by the user's curvatures is a full bearing.
+  const bool kinematic =
+      b.kinematics_only &&
+      !(table.has("inner_groove_curvature") && table.has("outer_groove_curvature")) &&
+      !table.has("element_length");
+  b.kinematics_only = kinematic;
 
   if (const auto z = table.optional_integer("elements")) {
     if (*z < 3 || *z > 10000) {
@@ -187,7 +194,7 @@ BearingGeometry read_bearing(TableReader& table, const Catalogue& catalogue,
   };
   length("element_diameter", b.element_diameter, true);
   length("pitch_diameter", b.pitch_diameter, true);
-  length("element_length", b.element_length, !ball);
+  length("element_length", b.element_length, !ball && !kinematic);
   length("bore", b.bore, false);
   length("outside_diameter", b.outside_diameter, false);
   length("width", b.width, false);
@@ -201,7 +208,7 @@ BearingGeometry read_bearing(TableReader& table, const Catalogue& catalogue,
                               std::pair{"outer_groove_curvature", &b.outer_groove_curvature}}) {
       if (const auto v = table.optional_quantity(key, Dimension::dimensionless)) {
         *field = *v;
-      } else if (!from_catalogue || *field == 0.0) {
+      } else if (!kinematic && (!from_catalogue || *field == 0.0)) {
         table.fail(key, "required key is missing for a ball bearing",
                    "a groove radius ratio r/D with 0.5 < r/D < 1, e.g. 0.52");
       }
@@ -251,7 +258,7 @@ BearingGeometry read_bearing(TableReader& table, const Catalogue& catalogue,
   // Angular-contact ball bearings: the free contact angle and the diametral clearance are one
   // fact seen twice (cos α₀ = 1 − P_d/(2A), Harris eq. 2.9). Derive the missing one; if both are
   // given they must agree.
-  if (b.type == BearingType::angular_contact_ball) {
+  if (b.type == BearingType::angular_contact_ball && !b.kinematics_only) {
     const double A = geometry::groove_centre_distance(b);
     if (clearance && !contact_angle) {
       b.contact_angle = geometry::contact_angle_from_clearance(b);
@@ -275,6 +282,20 @@ BearingGeometry read_bearing(TableReader& table, const Catalogue& catalogue,
     }
   }
   return b;
+}
+
+void require_contact_geometry(const BearingGeometry& bearing, const TableReader& table) {
+  if (!bearing.kinematics_only) return;
+  const bool ball = geometry::is_ball_bearing(bearing.type);
+  table.fail(table.has("catalogue") ? "catalogue" : "kinematics_only",
+             fmt::format("\"{}\" is a kinematics-only entry: its source gives the element count "
+                         "and diameter, the pitch diameter and the contact angle (enough for "
+                         "fault frequencies and `raceway diagnose`), not the {} that contact "
+                         "mechanics needs",
+                         bearing.name, ball ? "groove curvatures" : "roller length"),
+             ball ? "inner_groove_curvature and outer_groove_curvature in this table (e.g. 0.52 "
+                    "each, and say in `source` that they are assumed)"
+                  : "element_length in this table (and say in `source` that it is assumed)");
 }
 
 BearingGeometry read_bearing_from_case(TableReader& root, const Catalogue& catalogue,

@@ -345,6 +345,7 @@ void read_bearing_connector(TableReader& t, const BodyIndex& bodies, model::Syst
            "a table with catalogue = \"NAME\" or type, elements, element_diameter, ...");
   }
   const geometry::BearingGeometry geometry = read_bearing(*bearing_table, Catalogue::builtin());
+  require_contact_geometry(geometry, *bearing_table);
   bearing::ModelOptions options;
   const auto angle = t.optional_choice("stiffness_angle", {"actual", "free"}).value_or("actual");
   options.stiffness_angle =

@@ -176,12 +176,15 @@ StaticCase read_static_case(const std::string& path, bool need_conditions) {
       surface::DefectSet defects;
       c.spec.bearings.push_back(
           read_bearing(table, catalogue, material ? &*material : nullptr, &defects));
+      require_contact_geometry(c.spec.bearings.back(), table);
       c.spec.defects.push_back(std::move(defects));
       bearing_lines.push_back(static_cast<int>(entry->source().begin.line));
     }
   } else {
     surface::DefectSet defects;
     c.spec.bearings.push_back(read_bearing_from_case(root, catalogue, &defects));
+    if (auto table = root.table("bearing"))
+      require_contact_geometry(c.spec.bearings.back(), *table);
     c.spec.defects.push_back(std::move(defects));
   }
 

@@ -89,7 +89,9 @@ std::vector<Violation> check(const BearingGeometry& b) {
     }
   }
 
-  if (ball) {
+  if (b.kinematics_only) {
+    // Curvatures, roller length and clearance are not known; the kinematics need none of them.
+  } else if (ball) {
     for (const auto& [key, value] :
          {std::pair{"inner_groove_curvature", b.inner_groove_curvature},
           std::pair{"outer_groove_curvature", b.outer_groove_curvature}}) {

@@ -170,5 +170,41 @@ TEST_F(MeasuredDataCli, HeaderlessTextByColumn) {
   EXPECT_NE(neither.err.find("--list"), std::string::npos) << neither.err;
 }
 
+// Kinematics-only catalogue entries: the published fault frequencies of each data set, and
+// contact mechanics refused with what to add.
+TEST_F(MeasuredDataCli, KinematicsOnlyEntriesGiveThePublishedFrequencies) {
+  struct Published {
+    const char* bearing;
+    const char* speed;
+    double outer, inner;  // [Hz]
+    double tolerance;     // of the published figures' rounding [Hz]
+  };
+  // MFPT data description: BPFO 81.125 Hz, BPFI 118.875 Hz at 25 Hz. Qiu et al. (2006), IMS:
+  // BPFO 236.4, BPFI 296.9 Hz at 2000 rpm. Wang et al. (XJTU-SY): BPFO 107.91, BPFI 172.09 Hz
+  // at 2100 rpm.
+  for (const Published p : {Published{"MFPT NICE", "25 Hz", 81.125, 118.875, 0.001},
+                            Published{"Rexnord ZA-2115", "2000 rpm", 236.4, 296.9, 0.05},
+                            Published{"LDK UER204", "2100 rpm", 107.91, 172.09, 0.005}}) {
+    const auto j =
+        json_of(run_cli(std::string("freq '") + p.bearing + "' --speed '" + p.speed + "' --json"));
+    EXPECT_NEAR(j["fault_frequencies"]["outer"].get<double>(), p.outer, p.tolerance) << p.bearing;
+    EXPECT_NEAR(j["fault_frequencies"]["inner"].get<double>(), p.inner, p.tolerance) << p.bearing;
+  }
+  const std::string toml = path("kinematic.toml");
+  std::ofstream(toml) << "[bearing]\ncatalogue = \"MFPT NICE\"\n\n[load]\nradial_x = \"1 kN\"\n";
+  const auto refused = run_cli("static " + quoted("kinematic.toml"));
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("kinematics-only"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("inner_groove_curvature and outer_groove_curvature"),
+            std::string::npos)
+      << refused.err;
+  std::ofstream(toml) << "[bearing]\ncatalogue = \"MFPT NICE\"\ninner_groove_curvature = 0.52\n"
+                         "outer_groove_curvature = 0.52\n\n[load]\nradial_x = \"1 kN\"\n";
+  EXPECT_EQ(run_cli("static " + quoted("kinematic.toml") + " --json").exit_code, 0);
+  const auto contact = run_cli("contact 'Rexnord ZA-2115' --load '1 kN'");
+  EXPECT_EQ(contact.exit_code, 2);
+  EXPECT_NE(contact.err.find("kinematics-only"), std::string::npos) << contact.err;
+}
+
 }  // namespace
 }  // namespace raceway::test

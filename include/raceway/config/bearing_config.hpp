@@ -23,6 +23,11 @@ geometry::BearingGeometry read_bearing(TableReader& bearing, const Catalogue& ca
                                        TableReader* root_material = nullptr,
                                        surface::DefectSet* defects = nullptr);
 
+/// InputError at `table` when the bearing is kinematics-only (no groove curvatures / roller
+/// length): `static`, `run` and `contact` need the contact geometry, and the message says which
+/// keys to add.
+void require_contact_geometry(const geometry::BearingGeometry& bearing, const TableReader& table);
+
 /// Read the [bearing] table (and [material]) of a case file's root table. Keys of the root
 /// other than bearing/material are left for the caller (it calls root.finish()).
 geometry::BearingGeometry read_bearing_from_case(TableReader& root, const Catalogue& catalogue,

@@ -41,6 +41,10 @@ struct BearingGeometry {
   double bore = 0.0;                    ///< [m], 0 = not given
   double outside_diameter = 0.0;        ///< [m], 0 = not given
   double width = 0.0;                   ///< [m], 0 = not given
+  /// Only the kinematic geometry is known (Z, D, d_m, α: e.g. the test bearings of public data
+  /// sets): good for defect frequencies and diagnosis; curvatures / roller length are absent, so
+  /// contact mechanics (`static`, `run`, `contact`) refuse it (config::require_contact_geometry).
+  bool kinematics_only = false;
   Material material;
 };
 
