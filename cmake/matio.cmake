@@ -11,3 +11,10 @@ endif()
 
 # Private: no public Raceway header includes matio.h.
 target_link_libraries(raceway PRIVATE PkgConfig::MATIO)
+
+# zlib: src/io/mat_signal.cpp inflates large compressed v7 variables itself (libmatio's inflate
+# is slow); libmatio already depends on it (Debian zlib1g-dev comes with libmatio-dev).
+if(NOT TARGET PkgConfig::ZLIB)
+  pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
+endif()
+target_link_libraries(raceway PRIVATE PkgConfig::ZLIB)

@@ -4,11 +4,14 @@
 #include <fmt/core.h>
 #include <hdf5.h>
 #include <matio.h>
+#include <unistd.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -170,7 +173,15 @@ std::vector<std::string> field_names(matvar_t& var) {
 // reads as "no such variable" or as garbage (issue 17 finding 22). Level 5 MAT-file format:
 // 128-byte header (endian indicator "IM"/"MI" at byte 126), then elements of an 8-byte tag
 // (type, byte count) and the data, miMATRIX (14) padded to 8 bytes, miCOMPRESSED (15) not.
-void check_v5_complete(const std::string& path) {
+struct V5Layout {
+  bool swapped = false;
+  std::uint64_t compressed_bytes = 0;                             // of all miCOMPRESSED elements
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> elements;  // (offset, bytes after the tag)
+  std::vector<bool> compressed;
+};
+
+V5Layout check_v5_complete(const std::string& path) {
+  V5Layout layout;
   std::ifstream in(path, std::ios::binary);
   std::error_code ec;
   const auto size = static_cast<std::uint64_t>(std::filesystem::file_size(path, ec));
@@ -181,6 +192,7 @@ void check_v5_complete(const std::string& path) {
   char header[128];
   in.read(header, sizeof header);
   const bool swapped = header[126] == 'M' && header[127] == 'I';
+  layout.swapped = swapped;
   const auto u32 = [&](const unsigned char* b) {
     return swapped ? (std::uint32_t{b[0]} << 24) | (std::uint32_t{b[1]} << 16) |
                          (std::uint32_t{b[2]} << 8) | b[3]
@@ -208,6 +220,9 @@ void check_v5_complete(const std::string& path) {
                        8 + bytes, size - position),
            "the complete file (download or copy it again)");
     }
+    layout.elements.emplace_back(position, bytes);
+    layout.compressed.push_back(type == 15);
+    if (type == 15) layout.compressed_bytes += bytes;
     position += 8 + bytes;
   }
   if (position != size) {
@@ -215,6 +230,7 @@ void check_v5_complete(const std::string& path) {
          "truncated: the file ends inside a variable's tag",
          "the complete file (download or copy it again)");
   }
+  return layout;
 }
 
 // ----- paths
@@ -317,6 +333,74 @@ MatPath parse_path(const std::string& file, const std::string& key, const std::s
   return path;
 }
 
+// libmatio inflates a compressed (v7) variable in small steps, about 40 MB/s, and a struct once
+// for its info and once for its data: a 10 MB compressed struct field took 0.7 s. zlib in one
+// streaming pass to an unlinked temporary uncompressed MAT-file, which libmatio then reads at
+// disk speed, takes a tenth of that; the peak memory stays the variable plus its doubles.
+constexpr std::uint64_t kInflateThreshold = 1 << 20;  // compressed bytes; smaller files: direct
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+// The path of a temporary uncompressed copy of the v5 file (the caller unlinks it).
+std::string inflated_copy(const std::string& path, const V5Layout& layout) {
+  std::string temp = (std::filesystem::temp_directory_path() / "raceway_mat_XXXXXX").string();
+  const int fd = ::mkstemp(temp.data());
+  if (fd < 0) return {};
+  std::unique_ptr<std::FILE, FileCloser> out(::fdopen(fd, "wb"));
+  std::ifstream in(path, std::ios::binary);
+  std::vector<char> input(1 << 18), output(1 << 18);
+  const auto copy = [&](std::uint64_t offset, std::uint64_t bytes) {
+    in.seekg(static_cast<std::streamoff>(offset));
+    while (bytes > 0) {
+      const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(bytes, input.size()));
+      in.read(input.data(), static_cast<std::streamsize>(n));
+      std::fwrite(input.data(), 1, n, out.get());
+      bytes -= n;
+    }
+  };
+  copy(0, 128);
+  for (std::size_t e = 0; e < layout.elements.size(); ++e) {
+    const auto [offset, bytes] = layout.elements[e];
+    if (!layout.compressed[e]) {
+      copy(offset, 8 + (bytes + 7) / 8 * 8);
+      continue;
+    }
+    z_stream z{};
+    if (inflateInit(&z) != Z_OK) return {};
+    in.seekg(static_cast<std::streamoff>(offset + 8));
+    std::uint64_t left = bytes;
+    int status = Z_OK;
+    while (status != Z_STREAM_END) {
+      if (z.avail_in == 0) {
+        if (left == 0) break;
+        const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(left, input.size()));
+        in.read(input.data(), static_cast<std::streamsize>(n));
+        left -= n;
+        z.next_in = reinterpret_cast<Bytef*>(input.data());
+        z.avail_in = static_cast<uInt>(n);
+      }
+      z.next_out = reinterpret_cast<Bytef*>(output.data());
+      z.avail_out = static_cast<uInt>(output.size());
+      status = inflate(&z, Z_NO_FLUSH);
+      if (status != Z_OK && status != Z_STREAM_END) break;
+      std::fwrite(output.data(), 1, output.size() - z.avail_out, out.get());
+    }
+    inflateEnd(&z);
+    if (status != Z_STREAM_END) {
+      std::remove(temp.c_str());
+      fail(path, "file", fmt::format("compressed variable {} at byte {}", e + 1, offset),
+           "damaged: the compressed data does not inflate", "an undamaged file");
+    }
+  }
+  if (std::fflush(out.get()) != 0) {
+    std::remove(temp.c_str());
+    return {};
+  }
+  return temp;
+}
+
 // ----- the open file: top-level variables read once each
 
 class MatReader {
@@ -327,7 +411,17 @@ class MatReader {
       fail(path, "file", path, "cannot read as a MATLAB .mat file (damaged or unsupported)",
            "a MATLAB v5, v7 or v7.3 MAT-file");
     }
-    if (Mat_GetVersion(mat_.get()) != MAT_FT_MAT73) check_v5_complete(path);
+    if (Mat_GetVersion(mat_.get()) != MAT_FT_MAT73) {
+      const V5Layout layout = check_v5_complete(path);
+      if (!layout.swapped && layout.compressed_bytes >= kInflateThreshold) {
+        const std::string temp = inflated_copy(path, layout);
+        if (!temp.empty()) {
+          MatFile copy(Mat_Open(temp.c_str(), MAT_ACC_RDONLY));
+          std::remove(temp.c_str());  // open: the data stay readable, nothing is left behind
+          if (copy) mat_ = std::move(copy);
+        }
+      }
+    }
     while (MatVar info{Mat_VarReadNextInfo(mat_.get())}) {
       if (info->name == nullptr) continue;
       names_.emplace_back(info->name);

@@ -63,6 +63,11 @@ x = 0.75 * np.sin(0.01 * n) + 0.001 * n
 # MFPT layout: one struct variable, the signal as a column, the rates as scalars.
 sio.savemat(d + 'mfpt.mat', {'bearing': {'gs': x.reshape(-1, 1), 'sr': 48828.0, 'rate': 25.0,
                                          'load': 270.0}})
+# A compressed struct above the size from which the reader inflates it with zlib itself.
+m = np.arange(200000)
+sio.savemat(d + 'mfpt_compressed.mat',
+            {'bearing': {'gs': (0.75 * np.sin(0.01 * m) + 0.001 * m).reshape(-1, 1), 'sr': 48828.0},
+             'X100RPM': 1750.0}, do_compression=True)
 # Paderborn layout: a variable named like the file, Y a 1x3 struct array of channels.
 Y = np.zeros((1, 3), dtype=[('Name', 'O'), ('Data', 'O'), ('Raster', 'O')])
 Y[0, 0] = ('force', np.ones((1, 10)), 'Mech_4kHz')
@@ -179,6 +184,18 @@ TEST_F(MeasuredFormats, MatStructFieldWithTheRateBesideIt) {
   EXPECT_DOUBLE_EQ(read_signal_file(file("mfpt.mat"), r).sample_rate, 270.0);
   r.sample_rate_field = "bearing.gs";
   EXPECT_TRUE(has(formats_error(file("mfpt.mat"), r), "not a scalar"));
+}
+
+TEST_F(MeasuredFormats, MatCompressedStructInflatedOnce) {
+  REQUIRE_PYTHON();
+  ASSERT_GT(fs::file_size(file("mfpt_compressed.mat")), 1u << 20);
+  const auto s = read_signal_file(file("mfpt_compressed.mat"), formats_request("bearing.gs"));
+  ASSERT_EQ(s.values.size(), 200000u);
+  for (std::size_t n = 0; n < s.values.size(); n += 997) {
+    EXPECT_NEAR(s.values[n], formats_sample(n), 1e-12) << n;
+  }
+  EXPECT_DOUBLE_EQ(s.sample_rate, 48828.0);
+  EXPECT_DOUBLE_EQ(s.scalars.at("X100RPM"), 1750.0);
 }
 
 TEST_F(MeasuredFormats, MatStructArrayElementByIndexOrByName) {
