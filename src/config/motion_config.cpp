@@ -18,6 +18,8 @@
 #include <string_view>
 #include <vector>
 
+#include "raceway/io/signal_input.hpp"
+
 namespace raceway::config {
 namespace {
 
@@ -167,8 +169,67 @@ struct Record {
   std::string path;  // the file read, absolute
 };
 
+// Any other signal file (.mat, WAV/FLAC, UFF 58, headerless text) through the one io entry
+// point: `column` chooses the signal (a name or path; digits: a 1-based column or channel), the
+// rate from the file or `sample_rate`, the unit from the file or `unit`.
+Record read_acceleration_signal(TableReader& table, const std::string& resolved,
+                                const std::optional<std::string>& column_name,
+                                const std::optional<double>& sample_rate,
+                                const std::optional<std::string>& unit) {
+  io::SignalRequest request;
+  if (column_name) {
+    const bool digits =
+        !column_name->empty() && std::all_of(column_name->begin(), column_name->end(),
+                                             [](unsigned char c) { return std::isdigit(c) != 0; });
+    if (digits && column_name->size() < 10) {
+      request.column = static_cast<std::size_t>(std::stoul(*column_name));
+    } else {
+      request.signal = *column_name;
+    }
+  } else {
+    request.column = 1;  // a mono recording, a one-record UFF file, a one-column text file
+  }
+  if (sample_rate) {
+    if (!(*sample_rate > 0.0)) table.fail("sample_rate", "must be > 0", "a rate, e.g. \"20 kHz\"");
+    request.sample_rate = *sample_rate;
+  }
+  io::SampledSignal signal;
+  try {
+    signal = io::read_signal_file(resolved, request);
+  } catch (const InputError& error) {
+    table.fail(error.key() == "sample rate" ? "sample_rate" : "column", error.what(),
+               error.valid().empty() ? std::string("a signal of the file") : error.valid());
+  }
+  const std::string u = unit.value_or(signal.unit);
+  if (u.empty()) {
+    table.fail("unit", fmt::format("'{}' gives no unit for its samples", resolved),
+               fmt::format("unit = \"g\" or \"m/s^2\" ({} units: {})",
+                           units::dimension_name(Dimension::acceleration),
+                           units::accepted_units(Dimension::acceleration)));
+  }
+  double factor = 1.0;
+  try {
+    factor = units::parse_quantity("1 " + u, Dimension::acceleration);
+  } catch (const std::invalid_argument& error) {
+    table.fail(
+        "unit", fmt::format("unit '{}': {}", u, error.what()),
+        std::string("an acceleration unit: ") + units::accepted_units(Dimension::acceleration));
+  }
+  Record record;
+  record.path = std::filesystem::absolute(resolved).lexically_normal().string();
+  record.time.resize(signal.values.size());
+  record.acceleration.resize(signal.values.size());
+  for (std::size_t i = 0; i < signal.values.size(); ++i) {
+    record.time[i] = static_cast<double>(i) / signal.sample_rate;
+    record.acceleration[i] = signal.values[i] * factor;
+  }
+  return record;
+}
+
 Record read_acceleration_csv(TableReader& table, const std::string& path,
-                             const std::optional<std::string>& column_name) {
+                             const std::optional<std::string>& column_name,
+                             const std::optional<double>& sample_rate,
+                             const std::optional<std::string>& unit) {
   const std::filesystem::path case_dir = std::filesystem::path(table.file()).parent_path();
   const std::filesystem::path resolved =
       std::filesystem::path(path).is_absolute() ? std::filesystem::path(path) : case_dir / path;
@@ -186,6 +247,22 @@ Record read_acceleration_csv(TableReader& table, const std::string& path,
   }
   std::ifstream in(resolved, std::ios::binary);
   if (!in) table.fail("path", fmt::format("cannot read file '{}'", shown), valid_file);
+  // A headed CSV: read here (units from the header). Other files: the io layer; a headerless
+  // text file only with its sample_rate (without, the header message below says what to add).
+  std::optional<bool> header = true;  // an empty or unreadable file: the messages below
+  try {
+    header = io::text_has_header(shown);
+  } catch (const InputError&) {
+  }
+  if (!header || (!*header && sample_rate)) {
+    return read_acceleration_signal(table, shown, column_name, sample_rate, unit);
+  }
+
+  if ((sample_rate || unit) && *header) {
+    table.fail(sample_rate ? "sample_rate" : "unit",
+               "a CSV with a header takes its time and units from the header",
+               "leave it out (header such as \"time [s],acceleration [g]\")");
+  }
 
   // Header: the first line that is neither blank nor a '#' comment.
   std::string line;
@@ -208,7 +285,8 @@ Record read_acceleration_csv(TableReader& table, const std::string& path,
     if (!n.empty() && end == n.c_str() + n.size()) {
       table.fail("path",
                  fmt::format("{}: the first line has numbers, not column names", header_where),
-                 "a header line such as \"time [s],acceleration [g]\" before the data");
+                 "a header line such as \"time [s],acceleration [g]\" before the data, or "
+                 "sample_rate and unit for a headerless record");
     }
   }
   std::string names;
@@ -379,7 +457,9 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
                                                             "seed",
                                                             "rms",
                                                             "path",
-                                                            "column"};
+                                                            "column",
+                                                            "sample_rate",
+                                                            "unit"};
   // A misspelt `type` or `direction` is named as such rather than as a missing key.
   table.accept("type");
   table.accept("direction");
@@ -542,12 +622,14 @@ ExcitationSpec read_excitation(TableReader& table, double duration, double sampl
   }
 
   // type == "file"
-  reject_inapplicable(table, type, all_keys, {"path", "column"});
-  check_keys(table, {"path", "column"});
+  reject_inapplicable(table, type, all_keys, {"path", "column", "sample_rate", "unit"});
+  check_keys(table, {"path", "column", "sample_rate", "unit"});
   const std::string path = table.string("path");
   const auto column = table.optional_string("column");
+  const auto record_rate = table.optional_quantity("sample_rate", Dimension::frequency);
+  const auto record_unit = table.optional_string("unit");
   table.finish();
-  Record record = read_acceleration_csv(table, path, column);
+  Record record = read_acceleration_csv(table, path, column, record_rate, record_unit);
   as_read.path = record.path;
   as_read.column = column.value_or("");
   // Play the record from t = 0 of the run.

@@ -517,6 +517,19 @@ std::vector<SignalListing> list_signal_paths(const std::string& path,
   return {};
 }
 
+std::optional<bool> text_has_header(const std::string& path) {
+  const Format format = detect_format(path);
+  if (format == Format::results) {
+    char head[8] = {};
+    std::ifstream(path, std::ios::binary).read(head, sizeof head);
+    if (std::string_view(head, 4) == "\x89HDF") return std::nullopt;
+    return true;
+  }
+  if (format != Format::text) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  return text_layout(path, in, std::nullopt).header;
+}
+
 std::vector<std::string> list_signals(const std::string& path) {
   std::vector<std::string> names;
   for (const auto& entry : list_signal_paths(path)) names.push_back(entry.path);

@@ -319,6 +319,26 @@ TEST_F(MotionConfigFile, RoundTripInG) {
       << spec.excitation.description();
 }
 
+// A headerless record (issue 19) goes through io::read_signal_file: the rate and the unit from
+// `sample_rate` and `unit`; digits in `column` choose a 1-based column.
+TEST_F(MotionConfigFile, HeaderlessRecordWithRateAndUnit) {
+  write("tape.txt", "% shaker tape, 2 channels\n0 9\n1 9\n0 9\n-1 9\n0 9\n");
+  const ExcitationSpec spec =
+      read("path = \"tape.txt\"\ncolumn = \"1\"\nsample_rate = \"100 Hz\"\nunit = \"g\"", 0.04);
+  EXPECT_NEAR(spec.excitation.at(0.01).acceleration, kG, 1e-12);
+  EXPECT_NEAR(spec.excitation.at(0.03).acceleration, -kG, 1e-12);
+  expect_error(error("path = \"tape.txt\"\nsample_rate = \"100 Hz\"", 0.04), "excitation.unit", 1,
+               "gives no unit");
+  expect_error(error("path = \"tape.txt\"\nunit = \"g\"", 0.04), "excitation.path", 3,
+               "sample_rate and unit for a headerless record");
+  expect_error(
+      error("path = \"tape.txt\"\ncolumn = \"3\"\nsample_rate = \"100 Hz\"\nunit = \"g\"", 0.04),
+      "excitation.column", 4, "no such column");
+  write("headed.csv", "t [s],a [g]\n0,0\n0.01,1\n0.02,0\n0.03,-1\n0.04,0\n");
+  expect_error(error("path = \"headed.csv\"\nunit = \"g\"", 0.04), "excitation.unit", 4,
+               "from the header");
+}
+
 TEST_F(MotionConfigFile, PicksNamedColumnAndUnits) {
   // An odd record (0, 1, 0, −1, 0): the mean of its cubic interpolant is exactly 0.
   write("three.csv",

@@ -17,6 +17,10 @@
 //   file:   path (CSV, relative to the case file's directory), column (optional). Header
 //           "time [s],acceleration [g]": units in brackets, SI when absent. The record is played
 //           from t = 0 (its first sample time is subtracted) and must last ≥ the run duration.
+//           Any other signal file (.mat, WAV/FLAC, UFF 58, headerless text) is read through
+//           io::read_signal_file: column = the variable/field path or name (digits: a 1-based
+//           column, channel or record; default the first), sample_rate and unit when the file
+//           gives none (docs/measured_data.md).
 //
 // Every value is validated before any work; each error is an InputError naming the file, the
 // line, the key, the value and what would be valid. Unknown keys and keys that do not apply to

@@ -85,6 +85,12 @@ struct SignalListing {
 std::vector<SignalListing> list_signal_paths(const std::string& path,
                                              std::optional<char> delimiter = std::nullopt);
 
+/// For a text file: whether its first line of content is column names (a CSV with a header, or
+/// a Raceway results CSV); nullopt for the binary formats (.mat, HDF5, audio) and UFF. The
+/// excitation reader (config/motion_config.cpp) keeps its own unit-aware reading of headed
+/// CSV; every other file goes through read_signal_file. InputError for an unreadable file.
+std::optional<bool> text_has_header(const std::string& path);
+
 /// The `path` of each list_signal_paths entry.
 std::vector<std::string> list_signals(const std::string& path);
 
