@@ -322,7 +322,7 @@ TEST_F(MotionConfigFile, RoundTripInG) {
 // A headerless record (issue 19) goes through io::read_signal_file: the rate and the unit from
 // `sample_rate` and `unit`; digits in `column` choose a 1-based column.
 TEST_F(MotionConfigFile, HeaderlessRecordWithRateAndUnit) {
-  write("tape.txt", "% shaker tape, 2 channels\n0 9\n1 9\n0 9\n-1 9\n0 9\n");
+  write("tape.txt", "# shaker tape: 2 channels\n0 9\n1 9\n0 9\n-1 9\n0 9\n");
   const ExcitationSpec spec =
       read("path = \"tape.txt\"\ncolumn = \"1\"\nsample_rate = \"100 Hz\"\nunit = \"g\"", 0.04);
   EXPECT_NEAR(spec.excitation.at(0.01).acceleration, kG, 1e-12);
