@@ -257,6 +257,11 @@ Record read_acceleration_csv(TableReader& table, const std::string& path,
   if (!header || (!*header && sample_rate)) {
     return read_acceleration_signal(table, shown, column_name, sample_rate, unit);
   }
+  if (!*header) {
+    table.fail("path", fmt::format("{}: the first line has numbers, not column names", shown),
+               "a header line such as \"time [s],acceleration [g]\" before the data, or "
+               "sample_rate and unit for a headerless record");
+  }
 
   if ((sample_rate || unit) && *header) {
     table.fail(sample_rate ? "sample_rate" : "unit",
