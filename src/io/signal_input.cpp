@@ -218,11 +218,7 @@ SampledSignal read_results_signal(const std::string& path, const SignalRequest& 
     }
     signal.sample_rate = 1.0 / step;
   }
-  const auto complete = data.numeric_attributes.find("complete");
-  if (complete != data.numeric_attributes.end() && complete->second == 0.0) {
-    signal.scalars["complete"] = 0.0;
-  }
-  return signal;
+  return signal;  // scalars["complete"] = 0 marks an incomplete run (the CLI warns)
 }
 
 // ----- delimited text
@@ -451,6 +447,9 @@ SampledSignal read_signal_file(const std::string& path, const SignalRequest& req
          "--signal NAME (a variable, field path or column name) or --column N; "
          "`raceway analyze FILE --list` lists them");
   }
+  // The calibration is checked before the file is read.
+  const auto scale = request.scale.empty() ? std::pair<double, std::string>{1.0, ""}
+                                           : parse_scale(path, request.scale);
   const Format format = detect_format(path);
   SampledSignal signal;
   switch (format) {
@@ -483,9 +482,8 @@ SampledSignal read_signal_file(const std::string& path, const SignalRequest& req
     }
   }
   if (!request.scale.empty()) {
-    const auto [factor, unit] = parse_scale(path, request.scale);
-    for (double& v : signal.values) v *= factor;
-    if (!unit.empty()) signal.unit = unit;
+    for (double& v : signal.values) v *= scale.first;
+    if (!scale.second.empty()) signal.unit = scale.second;
   }
   return signal;
 }
