@@ -555,7 +555,8 @@ TEST(HostileFindings, FuzzFindingsAreInputErrors) {
   EXPECT_NE(m.find("more than the 784-byte file can hold"), std::string::npos) << m;
   // ... and one whose matrix element runs past the end of the file (5 GB allocated).
   const std::string overrun = signal_error(data + "fuzz_mat_element_overruns.mat", "x");
-  EXPECT_NE(overrun.find("damaged .mat file: the element at byte 128 declares 560 bytes"),
+  EXPECT_NE(overrun.find("variable 1 at byte 128: truncated: the variable needs 568 bytes, the "
+                         "file ends 475 bytes later"),
             std::string::npos)
       << overrun;
 }
