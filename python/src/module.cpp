@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "raceway/analysis/contact_json.hpp"
 #include "raceway/analysis/diagnosis.hpp"
 #include "raceway/analysis/fault_families.hpp"
 #include "raceway/analysis/signal_analysis.hpp"
@@ -526,27 +527,6 @@ py::object frequencies(const std::string& name, const py::object& speed,
 
 // `raceway contact BEARING --load Q [--contact-angle A] [--method M] --json` (cmd_contact.cpp):
 // Hertz contact of one element on the inner and outer raceway, the same keys.
-nlohmann::json point_json(const contact::PointContact& c, const contact::PointContactState& s) {
-  return {{"curvature_sum", c.curvature.sum},
-          {"curvature_difference", c.curvature.difference},
-          {"ellipticity", c.ellipse.ellipticity},
-          {"a", s.a},
-          {"b", s.b},
-          {"approach", s.approach},
-          {"max_pressure", s.max_pressure},
-          {"stiffness_constant", c.stiffness_constant}};
-}
-
-nlohmann::json line_json(const contact::LineContact& c, const contact::LineContactState& s) {
-  return {{"curvature_sum", 1.0 / c.effective_radius},
-          {"curvature_difference", 1.0},
-          {"ellipticity", nullptr},
-          {"a", 0.5 * c.length},
-          {"b", s.half_width},
-          {"approach", s.approach},
-          {"max_pressure", s.max_pressure},
-          {"stiffness_constant", c.stiffness_constant}};
-}
 
 py::object contact_of(const std::string& name, const py::object& load_value,
                       const py::object& contact_angle, const std::string& method) {
@@ -578,8 +558,8 @@ py::object contact_of(const std::string& name, const py::object& load_value,
     out["contact_angle"] = angle;
     out["method"] = method;
     out["load_deflection_exponent"] = 1.5;
-    out["inner"] = point_json(c.inner, si);
-    out["outer"] = point_json(c.outer, so);
+    out["inner"] = analysis::contact_json(c.inner, si);
+    out["outer"] = analysis::contact_json(c.outer, so);
     out["stiffness_constant_series"] = c.stiffness_constant_series;
     out["total_approach"] = si.approach + so.approach;
     return to_python(out);
@@ -592,8 +572,8 @@ py::object contact_of(const std::string& name, const py::object& load_value,
   const auto si = contact::evaluate(c.inner, load);
   const auto so = contact::evaluate(c.outer, load);
   out["load_deflection_exponent"] = contact::palmgren_exponent;
-  out["inner"] = line_json(c.inner, si);
-  out["outer"] = line_json(c.outer, so);
+  out["inner"] = analysis::contact_json(c.inner, si);
+  out["outer"] = analysis::contact_json(c.outer, so);
   out["stiffness_constant_series"] = c.stiffness_constant_series;
   out["total_approach"] = si.approach + so.approach;
   return to_python(out);

@@ -7,6 +7,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "raceway/analysis/contact_json.hpp"
 #include "raceway/bearing/element_results.hpp"
 #include "raceway/config/catalogue.hpp"
 #include "raceway/contact/hertz_point.hpp"
@@ -15,30 +16,6 @@
 
 namespace raceway::app {
 namespace {
-
-nlohmann::json point_json(const contact::PointContact& c, const contact::PointContactState& s) {
-  return {{"curvature_sum", c.curvature.sum},
-          {"curvature_difference", c.curvature.difference},
-          {"ellipticity", c.ellipse.ellipticity},
-          {"a", s.a},
-          {"b", s.b},
-          {"approach", s.approach},
-          {"max_pressure", s.max_pressure},
-          {"stiffness_constant", c.stiffness_constant}};
-}
-
-nlohmann::json line_json(const contact::LineContact& c, const contact::LineContactState& s) {
-  // Line-contact equivalents: Σρ = 1/R, F(ρ) = 1, a = half the contact length, b = half-width;
-  // the ellipticity of a line contact is unbounded (null).
-  return {{"curvature_sum", 1.0 / c.effective_radius},
-          {"curvature_difference", 1.0},
-          {"ellipticity", nullptr},
-          {"a", 0.5 * c.length},
-          {"b", s.half_width},
-          {"approach", s.approach},
-          {"max_pressure", s.max_pressure},
-          {"stiffness_constant", c.stiffness_constant}};
-}
 
 void print_row(const char* label, double inner, double outer, const char* unit, double scale) {
   fmt::print("{:<30} {:>14.6g} {:>14.6g}  {}\n", label, inner * scale, outer * scale, unit);
@@ -113,8 +90,8 @@ void add_contact_command(CLI::App& app) {
       out["contact_angle"] = angle;
       out["method"] = o.method;
       out["load_deflection_exponent"] = 1.5;
-      out["inner"] = point_json(c.inner, si);
-      out["outer"] = point_json(c.outer, so);
+      out["inner"] = analysis::contact_json(c.inner, si);
+      out["outer"] = analysis::contact_json(c.outer, so);
       out["stiffness_constant_series"] = c.stiffness_constant_series;
       out["total_approach"] = si.approach + so.approach;
       if (o.json) {
@@ -150,8 +127,8 @@ void add_contact_command(CLI::App& app) {
     check_plausible(std::max(si.max_pressure, so.max_pressure), si.approach + so.approach,
                     bearing.element_diameter, o.load);
     out["load_deflection_exponent"] = contact::palmgren_exponent;
-    out["inner"] = line_json(c.inner, si);
-    out["outer"] = line_json(c.outer, so);
+    out["inner"] = analysis::contact_json(c.inner, si);
+    out["outer"] = analysis::contact_json(c.outer, so);
     out["stiffness_constant_series"] = c.stiffness_constant_series;
     out["total_approach"] = si.approach + so.approach;
     if (o.json) {

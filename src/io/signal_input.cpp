@@ -155,10 +155,12 @@ Format detect_format(const std::string& path) {
   const std::string_view start(head, static_cast<std::size_t>(in.gcount()));
   if (start.starts_with("MATLAB")) return Format::mat;
   if (start.starts_with(std::string_view("\x89HDF\r\n\x1a\n", 8))) return Format::results;
-  if ((start.starts_with("RIFF") && start.substr(8, 4) == "WAVE") || start.starts_with("RF64") ||
+  // A chunk type at bytes 8–11 (a file shorter than that is not audio: fuzz_signal_h5 found a
+  // 6-byte "RIFF" file that threw out_of_range here).
+  const std::string_view chunk = start.size() >= 12 ? start.substr(8, 4) : std::string_view();
+  if ((start.starts_with("RIFF") && chunk == "WAVE") || start.starts_with("RF64") ||
       start.starts_with("fLaC") || start.starts_with("OggS") ||
-      (start.starts_with("FORM") &&
-       (start.substr(8, 4) == "AIFF" || start.substr(8, 4) == "AIFC"))) {
+      (start.starts_with("FORM") && (chunk == "AIFF" || chunk == "AIFC"))) {
     return Format::audio;
   }
   if (start.starts_with("\xFF\xFE") || start.starts_with("\xFE\xFF")) {

@@ -553,6 +553,9 @@ TEST(HostileFindings, FuzzFindingsAreInputErrors) {
   // fuzz_signal_mat: a header declaring 2 GB made libmatio allocate it (out of memory).
   const std::string m = signal_error(data + "fuzz_mat_declares_2gb.mat", "X097_DE_time");
   EXPECT_NE(m.find("more than the 784-byte file can hold"), std::string::npos) << m;
+  // fuzz_signal_h5: a 6-byte file starting "RIFF" threw std::out_of_range (terminate).
+  const std::string riff = signal_error(data + "fuzz_short_riff.bin", "x");
+  EXPECT_NE(riff.find("binary file"), std::string::npos) << riff;
   // ... and one whose matrix element runs past the end of the file (5 GB allocated).
   const std::string overrun = signal_error(data + "fuzz_mat_element_overruns.mat", "x");
   EXPECT_NE(overrun.find("variable 1 at byte 128: truncated: the variable needs 568 bytes, the "
