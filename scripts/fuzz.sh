@@ -75,13 +75,16 @@ run_one() {  # target seconds
   local log=$dir/fuzz_$name.log
   # -rss_limit_mb: a parser must not need GBs for a small input (issue 17: bounds before work).
   # SECONDS = 0: replay the corpus only (no mutation).
+  # RACEWAY_FUZZ_RUNS=N (the CI smoke): N executions from a fixed seed instead of a time, so a
+  # run is the same on every machine and a smoke never fails at random.
   local length=(-max_total_time="$time")
+  if [ -n "${RACEWAY_FUZZ_RUNS:-}" ]; then length=(-runs="$RACEWAY_FUZZ_RUNS" -seed=1); fi
   if [ "$time" = 0 ]; then length=(-runs=0); fi
   if "$dir/fuzz/fuzz_$name" "$corpus" "${length[@]}" -max_len=8192 -timeout=10 \
     -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1; then
     local runs
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
-    echo "fuzz $name: $runs executions in $time s, no finding"
+    echo "fuzz $name: $runs executions, no finding"
   else
     tail -60 "$log"
     echo "fuzz $name: FINDING (input in $findings/, log $log)"
