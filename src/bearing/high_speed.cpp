@@ -61,11 +61,6 @@ T lift_stiffness(const std::vector<double>& value, const std::vector<double>& sl
   }
 }
 
-template <class T>
-T positive_part(const T& x) {
-  return scalar_value(x) > 0.0 ? x : T(0.0 * x);
-}
-
 // δ^{3/2} for δ ≥ 0 (its derivative 3/2 δ^{1/2} is 0 at δ = 0: no √0 division).
 template <class T>
 T power_three_halves(const T& delta) {
@@ -101,9 +96,9 @@ BallForces<T> ball_forces(const HighSpeedModel& hs, double w, const T& xr, const
   b.outer_deflection = outer_distance - hs.outer_centre_offset;
   const T k_inner = lift_stiffness(hs.inner_value, hs.inner_slope, hs.intervals, b.cos_inner);
   const T k_outer = lift_stiffness(hs.outer_value, hs.outer_slope, hs.intervals, b.cos_outer);
-  b.inner_load = inner_contact ? T(k_inner * power_three_halves(positive_part(b.inner_deflection)))
-                               : T(0.0 * k_inner);
-  b.outer_load = k_outer * power_three_halves(positive_part(b.outer_deflection));
+  b.inner_load =
+      inner_contact ? T(k_inner * power_three_halves(b.inner_deflection)) : T(0.0 * k_inner);
+  b.outer_load = k_outer * power_three_halves(b.outer_deflection);
 
   // Kinematics (Harris Vol. 2 eqs. 3.19–3.23).
   const double g = hs.diameter_ratio;
@@ -180,6 +175,14 @@ const char* raceway_control_name(RacewayControl control) {
     case RacewayControl::none: return "none";
   }
   return "outer";
+}
+
+std::optional<RacewayControl> raceway_control_from_name(std::string_view name) {
+  for (const RacewayControl c :
+       {RacewayControl::outer, RacewayControl::inner, RacewayControl::none}) {
+    if (name == raceway_control_name(c)) return c;
+  }
+  return std::nullopt;
 }
 
 void compile_high_speed(const geometry::BearingGeometry& geometry, const ModelOptions& options,

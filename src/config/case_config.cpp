@@ -404,9 +404,7 @@ void read_bearing_connector(TableReader& t, const BodyIndex& bodies, model::Syst
     }
     options.speed_effects = true;
     if (const auto control = t.optional_choice("raceway_control", {"outer", "inner", "none"})) {
-      options.raceway_control = *control == "outer"   ? bearing::RacewayControl::outer
-                                : *control == "inner" ? bearing::RacewayControl::inner
-                                                      : bearing::RacewayControl::none;
+      options.raceway_control = *bearing::raceway_control_from_name(*control);
     }
   } else if (t.has("raceway_control")) {
     t.fail("raceway_control", "raceway control only matters with the ball speed effects",

@@ -64,9 +64,7 @@ void read_analysis(TableReader& t, bearing::ModelOptions& options,
       t.fail("raceway_control", "raceway control only matters with the ball speed effects",
              "also give analysis.speed, e.g. \"20000 rpm\"");
     }
-    options.raceway_control = *control == "outer"   ? bearing::RacewayControl::outer
-                              : *control == "inner" ? bearing::RacewayControl::inner
-                                                    : bearing::RacewayControl::none;
+    options.raceway_control = *bearing::raceway_control_from_name(*control);
   }
   t.finish();
 }

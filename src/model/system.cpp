@@ -359,15 +359,19 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
                     motion_time, q, v, rel, rel_v, include_time_loads);
     // Defects: a misalignment tilts the rings (system frame, before the mirror map); the other
     // deviations become extra clearance per contact.
-    // Element azimuths turn with the cage; with defects the ring angles give it (each speed
-    // profile is evaluated once per rhs).
+    // Element azimuths turn with the cage; with defects or speed effects the ring angles give
+    // it (each speed profile is evaluated once per rhs).
     std::span<const double> clearance, clearance_rate;
     double cage = 0.0;
-    if (!(c.surface.active || c.surface.tilted)) {
+    bearing::BearingData& d = data.bearings[i];
+    const bool speed_effects = c.model.high_speed.active;
+    if (!(c.surface.active || c.surface.tilted || speed_effects)) {
       cage = cage_angle(system, static_cast<int>(i), motion_time);
     } else {
       const surface::RingAngles angles = ring_angles(system, c, motion_time);
       cage = angles.cage;
+      // Speed effects (bearing/high_speed.hpp): the balls' loads follow the ring speed now.
+      if (speed_effects) d.high_speed.ring_speed = std::abs(angles.inner_rate - angles.outer_rate);
       if (c.surface.tilted) {
         const auto tilt = surface::ring_tilt(c.surface, angles);
         rel[3] += tilt[0];
@@ -381,12 +385,6 @@ void generalised_forces(const System& system, SystemData& data, double t, const 
         clearance = data.clearance[i];
         if (damped) clearance_rate = data.clearance_rate[i];
       }
-    }
-    bearing::BearingData& d = data.bearings[i];
-    if (c.model.high_speed.active) {
-      // Speed effects (bearing/high_speed.hpp): the balls' loads follow the ring speed now.
-      const surface::RingAngles angles = ring_angles(system, c, motion_time);
-      d.high_speed.ring_speed = std::abs(angles.inner_rate - angles.outer_rate);
     }
     const double s = c.orientation;
     bearing::Vector5 u, u_dot;

@@ -11,40 +11,16 @@
 #include "raceway/bearing/reference_bearings.hpp"
 #include "raceway/contact/hertz_point.hpp"
 #include "raceway/contact/line_contact.hpp"
+#include "support/bearing_jacobian.hpp"
 #include "support/constants.hpp"
 
 namespace raceway::bearing {
 namespace {
 
+using ::raceway::test::finite_difference_jacobian;
+using ::raceway::test::relative_difference;
 using ::raceway::test::constants::kPi;
 constexpr double kDeg = kPi / 180.0;
-
-// Central finite difference of F at u, step h per DOF (lengths) and h/L (rotations).
-Matrix5 finite_difference_jacobian(const BearingModel& model, const Vector5& u, double h) {
-  BearingData data = make_data(model);
-  Matrix5 J;
-  for (int j = 0; j < 5; ++j) {
-    const double step = j >= 3 ? h / model.length_scale : h;
-    Vector5 plus = u, minus = u;
-    plus[j] += step;
-    minus[j] -= step;
-    evaluate(model, plus, {}, data, output_forces);
-    const Vector5 f_plus = data.force;
-    evaluate(model, minus, {}, data, output_forces);
-    J.col(j) = (f_plus - data.force) / (2.0 * step);
-  }
-  return J;
-}
-
-// max |Ĵ_a − Ĵ_b| / max |Ĵ_a| with Ĵ = S⁻¹ J S⁻¹, S = (1, 1, 1, L, L): every entry in N/m.
-double relative_difference(const Matrix5& a, const Matrix5& b, double length_scale) {
-  Vector5 s;
-  s << 1, 1, 1, length_scale, length_scale;
-  const Matrix5 scale = (s * s.transpose()).cwiseInverse();
-  const Matrix5 sa = a.cwiseProduct(scale);
-  const Matrix5 sb = b.cwiseProduct(scale);
-  return (sa - sb).cwiseAbs().maxCoeff() / sa.cwiseAbs().maxCoeff();
-}
 
 // Smallest |δ| over elements (and slices): central differences need every contact to stay on
 // one side of δ = 0 within the step.

@@ -12,6 +12,7 @@
 #include "raceway/bearing/bearing_model.hpp"
 #include "raceway/bearing/reference_bearings.hpp"
 #include "raceway/contact/hertz_point.hpp"
+#include "support/bearing_jacobian.hpp"
 #include "support/constants.hpp"
 
 namespace raceway::bearing {
@@ -35,10 +36,9 @@ BearingModel high_speed_model(const geometry::BearingGeometry& g, double speed,
 }
 
 // A state with every ball loaded: axial push plus a little radial and tilt.
-Vector5 loaded_state(const BearingModel& m, double axial) {
+Vector5 loaded_state(double axial) {
   Vector5 u;
   u << 2e-6, -1e-6, axial, 2e-5, -1e-5;
-  (void)m;
   return u;
 }
 
@@ -79,7 +79,7 @@ TEST(HighSpeedBall, EveryBallIsInEquilibrium) {
        {RacewayControl::outer, RacewayControl::inner, RacewayControl::none}) {
     const BearingModel m = high_speed_model(g, 12000 * kRpm, control);
     BearingData d = make_data(m);
-    evaluate(m, loaded_state(m, 40e-6), {}, d);
+    evaluate(m, loaded_state(40e-6), {}, d);
     const HighSpeedData& h = d.high_speed;
     const double lambda_i = control == RacewayControl::inner ? 2.0 : 0.0;
     const double lambda_o = control == RacewayControl::outer ? 2.0 : 0.0;
@@ -186,26 +186,11 @@ TEST(HighSpeedBall, JacobianMatchesCentralDifferences) {
   const auto g = angular_contact_218();
   for (const RacewayControl control : {RacewayControl::outer, RacewayControl::inner}) {
     const BearingModel m = high_speed_model(g, 12000 * kRpm, control);
-    BearingData d = make_data(m), p = make_data(m);
-    const Vector5 u = loaded_state(m, 40e-6);
+    BearingData d = make_data(m);
+    const Vector5 u = loaded_state(40e-6);
     evaluate(m, u, {}, d);
-    Matrix5 fd;
-    const double h = 1e-9;
-    for (int k = 0; k < 5; ++k) {
-      const double step = k >= 3 ? h / m.length_scale : h;
-      Vector5 plus = u, minus = u;
-      plus[k] += step;
-      minus[k] -= step;
-      evaluate(m, plus, {}, p, output_forces);
-      const Vector5 fp = p.force;
-      evaluate(m, minus, {}, p, output_forces);
-      fd.col(k) = (fp - p.force) / (2.0 * step);
-    }
-    Vector5 s;
-    s << 1, 1, 1, m.length_scale, m.length_scale;
-    const Matrix5 scale = (s * s.transpose()).cwiseInverse();
-    const double err = (fd - d.stiffness).cwiseProduct(scale).cwiseAbs().maxCoeff() /
-                       d.stiffness.cwiseProduct(scale).cwiseAbs().maxCoeff();
+    const double err = test::relative_difference(
+        d.stiffness, test::finite_difference_jacobian(m, u, 1e-9), m.length_scale);
     EXPECT_LT(err, 1e-6) << raceway_control_name(control);
   }
 }

@@ -33,6 +33,8 @@
 // bearing_model.hpp (tested to 1e-12).
 #pragma once
 
+#include <optional>
+#include <string_view>
 #include <vector>
 
 namespace raceway::bearing {
@@ -46,6 +48,8 @@ enum class RacewayControl {
 
 /// Config spelling: "outer", "inner", "none".
 const char* raceway_control_name(RacewayControl control);
+/// The control of a config spelling; nullopt for any other text.
+std::optional<RacewayControl> raceway_control_from_name(std::string_view name);
 
 /// Per-model constants of the high-speed ball model (filled by compile() when
 /// ModelOptions::speed_effects is set; at ring_speed 0 it reproduces the series law).
